@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
-project(fluidise VERSION 0.1.0 LANGUAGES CXX)
+project(fluidise VERSION 0.1.0 LANGUAGES C CXX) # C: FindHDF5 probes with a C compile
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -44,6 +44,17 @@ if(FLUIDISE_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/yade_engine/CMak
   add_subdirectory(yade_engine)
 endif()
 
+if(FLUIDISE_BENCH)
+  foreach(dir analysis lbm yade_engine)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/${dir}/CMakeLists.txt)
+      add_subdirectory(bench/${dir})
+    endif()
+  endforeach()
+endif()
+if(FLUIDISE_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)

@@ -8,6 +8,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev                     # lbm, analysis
+  nlohmann-json3-dev                # JSON output of the CLI and its tests
   libhdf5-dev hdf5-tools            # snapshot library (C API); h5dump for inspection
   libboost-program-options-dev      # CLI parser
   zlib1g-dev                        # gzipped LIGGGHTS dumps

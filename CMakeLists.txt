@@ -40,9 +40,7 @@ find_package(OpenMP)
 
 add_subdirectory(lbm)
 add_subdirectory(analysis)
-if(FLUIDISE_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/yade_engine/CMakeLists.txt)
-  add_subdirectory(yade_engine)
-endif()
+add_subdirectory(yade_engine) # its pybind11 module only with FLUIDISE_BUILD_PYTHON
 
 if(FLUIDISE_BENCH)
   foreach(dir analysis lbm yade_engine)

@@ -1,0 +1,40 @@
+# SPDX-License-Identifier: MIT
+# yade_engine: the C++ core of the YADE coupling (no YADE or Python types) + the pybind11 module.
+add_library(yade_engine STATIC SnapshotArrays.cpp)
+target_include_directories(yade_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(yade_engine PUBLIC snapshot fluidise_options PRIVATE fluidise_warnings)
+if(TARGET lbm AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Coupler.cpp)
+  target_sources(yade_engine PRIVATE Coupler.cpp)
+  target_link_libraries(yade_engine PUBLIC lbm)
+  target_compile_definitions(yade_engine PUBLIC FLUIDISE_HAVE_COUPLER=1)
+endif()
+
+if(NOT FLUIDISE_BUILD_PYTHON)
+  return()
+endif()
+
+# YADE runs on Debian's interpreter: build the module for /usr/bin/python3, not the first python3 on PATH.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(FLUIDISE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "build-tree Python package root")
+pybind11_add_module(_fluidise module.cpp)
+target_link_libraries(_fluidise PRIVATE yade_engine fluidise_warnings)
+set_target_properties(_fluidise PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLUIDISE_PYTHON_DIR}/fluidise)
+
+# The pure-Python part is copied next to the module, so scripts run from the build tree
+# (PYTHONPATH=build/python, set by the scripts themselves).
+file(GLOB FLUIDISE_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/fluidise/*.py)
+foreach(src ${FLUIDISE_PY_SOURCES})
+  get_filename_component(name ${src} NAME)
+  configure_file(${src} ${FLUIDISE_PYTHON_DIR}/fluidise/${name} COPYONLY)
+endforeach()
+
+# `cmake --install build` puts the package where Debian's python3 (and so YADE) finds it.
+set(FLUIDISE_PYTHON_INSTALL_DIR ${Python_SITEARCH} CACHE PATH "where the fluidise Python package is installed")
+install(TARGETS _fluidise LIBRARY DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)
+install(FILES ${FLUIDISE_PY_SOURCES} DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+/*! \file Coupler.hpp
+    \brief The PSM fluid as YADE sees it: particle arrays in (SI), hydrodynamic force and torque out (SI).
+    No YADE or Python types; units are converted here exactly once (through lbm::Units). */
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "snapshot/Snapshot.hpp"
+
+namespace yade_engine {
+
+//! Boundary of the fluid box on one axis.
+enum class AxisBoundary {
+    Walls,    //!< no-slip halfway bounce-back on both faces
+    Periodic, //!< periodic
+    Pressure, //!< pressure inlet at the lower face, outlet at the upper face (z only)
+};
+
+//! Parameters of the coupled fluid, all SI.
+struct CouplerParams {
+    std::array<double, 3> boxMin{0, 0, 0}; //!< fluid box lower corner [m]
+    std::array<double, 3> boxMax{0, 0, 0}; //!< fluid box upper corner [m]; each extent a multiple of dx
+    double dx = 0;                         //!< lattice spacing [m]
+    double rhoF = 1000;                    //!< fluid density [kg/m^3]
+    double nuF = 1e-6;                     //!< kinematic viscosity [m^2/s]
+    double tau = 0.56;                     //!< relaxation time [-]; sets dt = (tau - 1/2) dx^2 / (3 nu)
+    std::string collision = "trt";         //!< "trt" (magic 3/16) or "bgk"
+    double magic = 3.0 / 16.0;             //!< TRT magic parameter
+    std::string weighting = "tau";         //!< PSM B weighting: "tau" (Noble & Torczynski Eq. 9) or "eps"
+    std::array<AxisBoundary, 3> boundary{AxisBoundary::Walls, AxisBoundary::Walls, AxisBoundary::Pressure};
+    double inletPressure = 0;              //!< excess pressure at z = boxMin (Pressure axis) [Pa]
+    double outletPressure = 0;             //!< excess pressure at z = boxMax [Pa]
+    std::array<double, 3> gravity{0, 0, -9.81}; //!< [m/s^2], for the static buoyancy -rho_f V g
+    std::array<double, 3> bodyAcceleration{0, 0, 0}; //!< uniform driving acceleration of the fluid [m/s^2]
+    bool torque = true;                    //!< compute hydrodynamic torques
+};
+
+//! Owns the lattice solver; one call to step() is one LBM step (or several).
+class Coupler {
+public:
+    explicit Coupler(const CouplerParams& params); //!< throws std::invalid_argument naming the parameter
+    ~Coupler();
+    Coupler(Coupler&&) noexcept;
+    Coupler& operator=(Coupler&&) noexcept;
+
+    double dtLbm() const;                      //!< LBM time step [s]
+    //! DEM steps per LBM step, round(dt_LBM / dt_DEM); throws if < 1 (saying what to change).
+    int substeps(double dtDem) const;
+    std::array<int, 3> gridSize() const;       //!< lattice cells per axis
+
+    //! Maps the \p n spheres (SI, row-major (n,3) arrays) and advances \p lbmSteps LBM steps.
+    //! Throws std::runtime_error if a sphere's centre leaves the fluid box or the fluid blows up.
+    void step(std::size_t n, const double* position, const double* velocity, const double* angularVelocity,
+              const double* radius, int lbmSteps = 1);
+
+    const std::vector<double>& forces() const;  //!< (n,3) hydrodynamic + buoyancy force [N]
+    const std::vector<double>& torques() const; //!< (n,3) hydrodynamic torque [N m] (zeros if torque off)
+
+    void setPressures(double inlet, double outlet); //!< excess pressures [Pa] at the z faces
+    double maxMach() const;                     //!< u_max / c_s on the lattice after the last step
+    double time() const;                        //!< simulated fluid time [s]
+    std::int64_t lbmStep() const;               //!< LBM steps done
+
+    //! Horizontal-slice profile: mean excess pressure over each slice's fluid, superficial velocity u_z.
+    snapshot::Fluid fluidProfile() const;
+
+    //! The complete fluid state (populations + step), for a checkpoint; setState restores it bit-identically.
+    std::vector<double> state() const;
+    void setState(const std::vector<double>& s);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace yade_engine

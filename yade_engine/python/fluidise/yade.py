@@ -1,0 +1,138 @@
+# SPDX-License-Identifier: MIT
+"""Coupling inside YADE: ``PsmEngine`` runs the PSM lattice-Boltzmann fluid in YADE's time-step loop.
+
+Usage in a YADE script (``yade -n -x script.py``)::
+
+    import fluidise.yade as fy
+    engine = fy.PsmEngine(O, domain=((0, 0, 0), (0.01, 0.01, 0.02)), fluid=dict(rho=1000.0, nu=1e-6),
+                          resolution=0.16e-3, bc=dict(x="walls", y="walls", z="pressure", inlet=50.0, outlet=0.0))
+    O.engines += [engine.runner()]      # a PyRunner with iterPeriod = n_sub, after NewtonIntegrator
+
+Once per LBM step the engine gathers every coupled sphere's state (one pass), calls the C++ ``Coupler``
+(mapping, collision, streaming, force reduction, SI conversion, buoyancy) and sets each body's force
+and torque with ``O.forces.setPermF/setPermT``. YADE applies permanent loads on every step until they are
+changed (``ForceResetter`` keeps them), so the load holds for exactly the next n_sub DEM steps; they are
+not kept by ``O.save``/``O.saveTmp``: after loading, call ``engine.exchange()`` once.
+The engine owns the permanent force and torque of the bodies it couples. Fixed bodies get no load.
+"""
+import builtins
+import itertools
+
+import numpy as np
+
+from . import _fluidise
+from .progress import Progress
+from .snapshot import sphere_ids, write_snapshot  # noqa: F401  (re-exported)
+
+_counter = itertools.count()
+
+
+def _gravity_of(O):
+    for e in O.engines:
+        if type(e).__name__ == "NewtonIntegrator":
+            return tuple(e.gravity[k] for k in range(3))
+    return (0.0, 0.0, 0.0)
+
+
+class PsmEngine:
+    """The PSM fluid of a YADE scene.
+
+    Parameters (SI units):
+      domain      ((x0,y0,z0), (x1,y1,z1)) fluid box [m]; extents must be multiples of ``resolution``
+      fluid       dict(rho=[kg/m^3], nu=[m^2/s])
+      resolution  lattice spacing dx [m] (>= 5 cells across the smallest grain is the usual choice)
+      bc          dict(x=, y=, z= each "walls" | "periodic" | "pressure" (z only); inlet=, outlet= excess
+                  pressures [Pa] at the z faces; body_acceleration=(ax,ay,az) [m/s^2] drives the fluid)
+      tau         relaxation time [-]; the LBM step is dt = (tau - 1/2) dx^2 / (3 nu)
+      collision   "trt" (magic 3/16, default) or "bgk";  weighting: "tau" or "eps" (PSM B)
+      torque      compute hydrodynamic torques (switch off when rotations are blocked)
+      bodies      ids to couple (default: every dynamic sphere)
+    """
+
+    def __init__(self, O, domain, fluid=None, resolution=None, bc=None, tau=0.56, collision="trt",
+                 weighting="tau", torque=True, bodies=None, gravity=None, progress=None):
+        if resolution is None or resolution <= 0:
+            raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
+        fluid = dict(rho=1000.0, nu=1e-6, **(fluid or {}))
+        bc = dict(x="walls", y="walls", z="pressure", inlet=0.0, outlet=0.0, body_acceleration=(0.0, 0.0, 0.0),
+                  **(bc or {}))
+        self.O = O
+        self._domain = (tuple(map(float, domain[0])), tuple(map(float, domain[1])))
+        p = _fluidise.CouplerParams()
+        p.box_min, p.box_max = self._domain
+        p.dx = float(resolution)
+        p.rho_f, p.nu_f, p.tau = float(fluid["rho"]), float(fluid["nu"]), float(tau)
+        p.collision, p.weighting, p.torque = collision, weighting, bool(torque)
+        p.boundary = [bc["x"], bc["y"], bc["z"]]
+        p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])
+        p.body_acceleration = tuple(map(float, bc["body_acceleration"]))
+        p.gravity = tuple(map(float, gravity)) if gravity is not None else _gravity_of(O)
+        self.params = p
+        self.coupler = _fluidise.Coupler(p)
+        self.torque = bool(torque)
+        self.ids = list(bodies) if bodies is not None else [
+            i for i in sphere_ids(O) if O.bodies[i].dynamic]
+        self._states = [O.bodies[i].state for i in self.ids]
+        self.radius = np.array([O.bodies[i].shape.radius for i in self.ids], dtype=float)
+        self.n_sub = None
+        self.progress = progress
+        self.name = "_fluidise_engine_%d" % next(_counter)
+
+    # -- geometry ------------------------------------------------------------------------------
+    def box(self):
+        """The fluid box as write_snapshot wants it: (min, max, periodic flags)."""
+        per = tuple(1 if b == "periodic" else 0 for b in self.params.boundary)
+        return (self._domain[0], self._domain[1], per)
+
+    # -- the exchange ------------------------------------------------------------------------------
+    def gather(self):
+        """Positions, velocities, angular velocities of the coupled spheres, (n,3) arrays [SI]."""
+        n = len(self._states)
+        st = self._states
+        pos = np.fromiter((c for s in st for v in (s.pos,) for c in (v[0], v[1], v[2])), float, 3 * n)
+        vel = np.fromiter((c for s in st for v in (s.vel,) for c in (v[0], v[1], v[2])), float, 3 * n)
+        if self.torque:
+            ang = np.fromiter((c for s in st for v in (s.angVel,) for c in (v[0], v[1], v[2])), float, 3 * n)
+        else:
+            ang = np.zeros(3 * n)
+        return pos.reshape(n, 3), vel.reshape(n, 3), ang.reshape(n, 3)
+
+    def scatter(self, forces, torques=None):
+        """Set the loads as YADE permanent forces/torques (held over the next n_sub DEM steps)."""
+        setF = self.O.forces.setPermF
+        for i, f in zip(self.ids, forces.tolist()):
+            setF(i, f)
+        if torques is not None and self.torque:
+            setT = self.O.forces.setPermT
+            for i, t in zip(self.ids, torques.tolist()):
+                setT(i, t)
+
+    def exchange(self, lbm_steps=1):
+        """One coupled cycle: gather, advance the fluid ``lbm_steps`` LBM steps, scatter the loads."""
+        pos, vel, ang = self.gather()
+        self.coupler.step(pos, vel, ang, self.radius, lbm_steps)
+        self.scatter(self.coupler.forces(), self.coupler.torques() if self.torque else None)
+        if self.progress is not None:
+            self.progress.update(self.O.iter, self.O.time, extra="Ma=%.3g" % self.coupler.max_mach())
+
+    # -- YADE hook ---------------------------------------------------------------------------------
+    def runner(self, dt_dem=None):
+        """The PyRunner to append to O.engines (after NewtonIntegrator).
+
+        Fixes n_sub = round(dt_LBM / dt_DEM) (raised by one if the rounded DEM step would exceed the
+        given one) from ``dt_dem`` (default ``O.dt``), sets ``O.dt = dt_LBM / n_sub`` so the fluid and DEM
+        clocks agree, and does a first exchange so the loads act from the first DEM step."""
+        from yade import PyRunner
+        dt_dem = float(dt_dem if dt_dem is not None else self.O.dt)
+        self.n_sub = self.coupler.substeps(dt_dem)
+        self.O.dt = self.coupler.dt_lbm / self.n_sub
+        setattr(builtins, self.name, self)  # PyRunner commands run in YADE's global namespace
+        self.exchange()
+        return PyRunner(command="%s.exchange()" % self.name, iterPeriod=self.n_sub, label=self.name)
+
+    @property
+    def dt_lbm(self):
+        return self.coupler.dt_lbm
+
+    def fluid_profile(self):
+        return self.coupler.fluid_profile()

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "CriticalOnset.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "LayerTable.hpp"
+
+namespace analysis {
+
+namespace {
+
+const LayerRow& group(const SnapshotRow& s, std::size_t g) { return g < s.layers.size() ? s.layers[g] : s.bed; }
+
+//! First downward crossing of \p thr by v (NaN entries are skipped as unknown).
+std::optional<Crossing> findCrossing(const std::vector<SnapshotRow>& series, std::size_t g,
+                                     const std::vector<std::optional<double>>& v,
+                                     const std::vector<std::optional<double>>& ratio, double thr) {
+    std::optional<std::size_t> prev; // last index with a value >= thr
+    for (std::size_t s = 0; s < series.size(); ++s) {
+        if (!v[s] || std::isnan(*v[s])) continue;
+        if (*v[s] >= thr) {
+            prev = s;
+            continue;
+        }
+        Crossing c;
+        c.stage = static_cast<int>(s);
+        c.file = series[s].file;
+        double t = 0.0;
+        std::size_t a = s;
+        if (prev) { // interpolate from the last snapshot above (across missing values, if any)
+            a = *prev;
+            t = (*v[a] - thr) / (*v[a] - *v[s]);
+        }
+        auto lerp = [&](double x0, double x1) { return x0 + t * (x1 - x0); };
+        c.stageInterp = lerp(static_cast<double>(a), static_cast<double>(s));
+        c.time = lerp(series[a].time, series[s].time);
+        const auto& ga = group(series[a], g);
+        const auto& gs = group(series[s], g);
+        if (ga.iHyd && gs.iHyd) c.iHyd = lerp(*ga.iHyd, *gs.iHyd);
+        if (ratio[a] && ratio[s]) c.sigmaRatio = lerp(*ratio[a], *ratio[s]);
+        return c;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+void CriticalOnset::compute(const std::vector<SnapshotRow>& series, std::vector<double> sigma0) {
+    layers_.clear();
+    bed_ = GroupOnset{};
+    if (series.empty()) return;
+    const std::size_t n = series.front().layers.size();
+    for (const auto& s : series)
+        if (s.layers.size() != n) throw std::invalid_argument("critical: snapshots have different layer counts");
+    if (sigma0.empty() && series.front().bed.sigma) {
+        const int ax = series.front().axis;
+        for (std::size_t g = 0; g <= n; ++g) {
+            const auto& sg = group(series.front(), g).sigma;
+            sigma0.push_back(sg ? (*sg)[ax] : std::nan(""));
+        }
+    }
+    for (std::size_t g = 0; g <= n; ++g) {
+        std::vector<std::optional<double>> R, Ms, ratio;
+        for (const auto& s : series) {
+            const auto& row = group(s, g);
+            R.push_back(row.R);
+            Ms.push_back(row.Ms);
+            if (row.sigma && g < sigma0.size() && sigma0[g] != 0.0 && std::isfinite(sigma0[g]))
+                ratio.push_back((*row.sigma)[s.axis] / sigma0[g]);
+            else
+                ratio.emplace_back();
+        }
+        GroupOnset o;
+        o.layer = g < n ? static_cast<int>(g) + 1 : 0;
+        o.R = findCrossing(series, g, R, ratio, params_.R);
+        o.Ms = findCrossing(series, g, Ms, ratio, params_.Ms);
+        o.sigma = findCrossing(series, g, ratio, ratio, params_.sigmaRatio);
+        if (g < n) layers_.push_back(std::move(o));
+        else bed_ = std::move(o);
+    }
+}
+
+} // namespace analysis

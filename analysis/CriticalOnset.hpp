@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+/*! \file CriticalOnset.hpp
+    \brief Onset of fluidisation in a series of snapshots (stages): where R falls through 1, Ms through
+    0.75 and sigma'_zz / sigma'_zz0 below 0.05, per layer (Haq et al. 2023's onset criteria). */
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace analysis {
+
+struct SnapshotRow;
+
+//! One criterion's crossing in one group. The crossing stage s is the first snapshot whose value is
+//! below the threshold while the one before (s-1) was not; the onset is interpolated linearly between
+//! them: t = (v[s-1] - thr) / (v[s-1] - v[s]), stageInterp = s - 1 + t, and time, i_hyd and the stress
+//! ratio are interpolated with the same t. A series whose first snapshot is already below gives s = 0,
+//! t = 0.
+struct Crossing {
+    int stage = 0;                    //!< index into the series
+    std::string file;                 //!< that snapshot's file
+    double stageInterp = 0.0;         //!< fractional stage of the crossing
+    double time = 0.0;                //!< interpolated time [s]
+    std::optional<double> iHyd;       //!< interpolated i_hyd of the group, when present
+    std::optional<double> sigmaRatio; //!< interpolated sigma'_zz / sigma'_zz0, when present
+};
+
+//! The three criteria of one group; empty when the criterion is never crossed (or not available).
+struct GroupOnset {
+    int layer = 0; //!< 1..n_L, 0 = bed
+    std::optional<Crossing> R, Ms, sigma;
+};
+
+//! Finds the onset per layer and for the bed. sigma'_zz0 is the axial stress of the group in the
+//! reference snapshot (when given) or in the first snapshot of the series.
+class CriticalOnset {
+public:
+    struct Params {
+        double R = 1.0;            //!< constraint-ratio threshold
+        double Ms = 0.75;          //!< stable-fraction threshold
+        double sigmaRatio = 0.05;  //!< sigma'_zz / sigma'_zz0 threshold
+    };
+
+    CriticalOnset() : CriticalOnset(Params{}) {}
+    explicit CriticalOnset(const Params& params) : params_(params) {}
+    //! \p sigma0: axial stress per group (layers 1..n_L, then the bed) of the initial state, or empty to
+    //! take the first snapshot's. Throws std::invalid_argument when the snapshots differ in layer count.
+    void compute(const std::vector<SnapshotRow>& series, std::vector<double> sigma0 = {});
+
+    const Params& getParams() const { return params_; }
+    const std::vector<GroupOnset>& getLayers() const { return layers_; } //!< layer 1 first
+    const GroupOnset& getBed() const { return bed_; }
+
+private:
+    Params params_;
+    std::vector<GroupOnset> layers_;
+    GroupOnset bed_;
+};
+
+} // namespace analysis

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+/*! \file Collision.hpp
+    \brief BGK and TRT collision of one cell with Guo forcing, as an increment Delta_i so that the
+    post-collision populations are f_i + Delta_i (PSM scales Delta by 1 - B). */
+#pragma once
+
+#include "lbm/Equilibrium.hpp"
+
+namespace lbm {
+
+//! Collision model, chosen at run time.
+enum class CollisionModel {
+  BGK, //!< single relaxation time (Bhatnagar, Gross & Krook 1954)
+  TRT  //!< two relaxation times (Ginzburg, Verhaeghe & d'Humieres 2008), magic parameter Lambda
+};
+
+//! Relaxation rates. BGK: omegaPlus = omegaMinus = 1/tau. TRT: omegaPlus = 1/tau sets the viscosity
+//! nu = (tau - 1/2)/3 and omegaMinus follows from the magic parameter
+//! Lambda = (1/omegaPlus - 1/2)(1/omegaMinus - 1/2) (Ginzburg et al. 2008, Eq. 9).
+struct Relaxation {
+  Real omegaPlus = 1;
+  Real omegaMinus = 1;
+
+  //! Rates for a model, tau > 1/2 and (TRT) magic > 0; the caller validates the ranges.
+  static Relaxation make(CollisionModel model, Real tau, Real magic) {
+    Relaxation r;
+    r.omegaPlus = 1 / tau;
+    r.omegaMinus = model == CollisionModel::BGK ? r.omegaPlus : 1 / (0.5 + magic / (tau - 0.5));
+    return r;
+  }
+};
+
+//! Collision increment with Guo forcing, Delta_i = -omega+ (f+_i - feq+_i) - omega- (f-_i - feq-_i)
+//!   + (1 - omega+/2) S+_i + (1 - omega-/2) S-_i,
+//! with f+-_i = (f_i +- f_opp(i))/2, the Guo source S_i = w_i [3 (c_i - u).F + 9 (c_i.u)(c_i.F)]
+//! (Guo, Zheng & Shi 2002, Eq. 20; Kruger et al. 2017, Eq. 6.14) split into its even part
+//! S+_i = w_i [9 (c_i.u)(c_i.F) - 3 u.F] and odd part S-_i = 3 w_i c_i.F (Seta 2013, Eq. 24).
+//! u must be the force-corrected velocity (j + F/2)/rho (Guo et al. 2002, Eq. 21). With
+//! omegaPlus == omegaMinus this is exactly BGK with Guo forcing.
+inline void collisionIncrement(const Relaxation& rel, const Pops& f, Real rho, Real ux, Real uy, Real uz,
+                               Real Fx, Real Fy, Real Fz, Pops& delta) {
+  using namespace d3q19;
+  const Real uu = ux * ux + uy * uy + uz * uz;
+  const Real uF = ux * Fx + uy * Fy + uz * Fz;
+  const Real kp = 1 - 0.5 * rel.omegaPlus, km = 1 - 0.5 * rel.omegaMinus;
+  {
+    const Real feq0 = w[0] * rho * (1 - 1.5 * uu);
+    delta[0] = -rel.omegaPlus * (f[0] - feq0) + kp * w[0] * (-3 * uF);
+  }
+#pragma GCC unroll 9
+  for (int i = 1; i < Q; i += 2) {
+    const Real cu = c[i][0] * ux + c[i][1] * uy + c[i][2] * uz;
+    const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
+    const Real eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
+    const Real eqMinus = w[i] * rho * 3 * cu;
+    const Real fPlus = 0.5 * (f[i] + f[i + 1]), fMinus = 0.5 * (f[i] - f[i + 1]);
+    const Real sPlus = kp * w[i] * (9 * cu * cF - 3 * uF), sMinus = km * w[i] * 3 * cF;
+    const Real dPlus = -rel.omegaPlus * (fPlus - eqPlus) + sPlus;
+    const Real dMinus = -rel.omegaMinus * (fMinus - eqMinus) + sMinus;
+    delta[i] = dPlus + dMinus;
+    delta[i + 1] = dPlus - dMinus;
+  }
+}
+
+} // namespace lbm

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+/*! \file Equilibrium.hpp
+    \brief Second-order equilibrium and the moments of one cell's populations (pure inline functions). */
+#pragma once
+
+#include <array>
+
+#include "lbm/D3Q19.hpp"
+
+namespace lbm {
+
+using Pops = std::array<Real, d3q19::Q>; //!< the 19 populations of one cell
+
+//! Equilibrium of direction i: feq_i = w_i rho (1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u)
+//! (Qian, d'Humieres & Lallemand 1992; Kruger et al. 2017, Eq. 3.54 with cs^2 = 1/3).
+inline Real equilibrium(int i, Real rho, Real ux, Real uy, Real uz) {
+  using namespace d3q19;
+  const Real cu = c[i][0] * ux + c[i][1] * uy + c[i][2] * uz;
+  const Real uu = ux * ux + uy * uy + uz * uz;
+  return w[i] * rho * (1 + 3 * cu + 4.5 * cu * cu - 1.5 * uu);
+}
+
+//! All 19 equilibria, see equilibrium().
+inline void equilibria(Real rho, Real ux, Real uy, Real uz, Pops& feq) {
+#pragma GCC unroll 19
+  for (int i = 0; i < d3q19::Q; ++i) feq[i] = equilibrium(i, rho, ux, uy, uz);
+}
+
+//! Density rho = sum_i f_i and momentum j = sum_i f_i c_i (Kruger et al. 2017, Eqs. 3.60-3.61).
+inline void moments(const Pops& f, Real& rho, Real& jx, Real& jy, Real& jz) {
+  using namespace d3q19;
+  rho = jx = jy = jz = 0;
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) {
+    rho += f[i];
+    jx += c[i][0] * f[i];
+    jy += c[i][1] * f[i];
+    jz += c[i][2] * f[i];
+  }
+}
+
+} // namespace lbm

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "lbm/SolidFraction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace lbm {
+
+namespace {
+
+//! Cell range [lo, hi] along one axis that the interval [c - r, c + r] touches (clipped on a
+//! non-periodic axis); returns false when empty.
+bool axisRange(Real c, Real r, int n, bool periodic, int& lo, int& hi) {
+  lo = int(std::floor(c - r));
+  hi = int(std::floor(c + r));
+  if (!periodic) {
+    lo = std::max(lo, 0);
+    hi = std::min(hi, n - 1);
+  }
+  return lo <= hi;
+}
+
+int wrap(int g, int n) {
+  const int m = g % n;
+  return m < 0 ? m + n : m;
+}
+
+} // namespace
+
+void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, const Real centre[3], Real r,
+                         int s, std::vector<CellFraction>& out) {
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+    if (!axisRange(centre[a], r, grid.extent(a), periodic[a], lo[a], hi[a])) return;
+  const int spanZ = hi[2] - lo[2] + 1;
+  // Local box; a periodic span longer than the box folds onto itself (modular local index).
+  int len[3];
+  for (int a = 0; a < 3; ++a) len[a] = std::min(hi[a] - lo[a] + 1, grid.extent(a));
+  thread_local std::vector<Real> vol, col, diff; // reused per thread: no allocation per sphere
+  vol.assign(std::size_t(len[0]) * len[1] * len[2], 0.0);
+  col.resize(spanZ + 1);
+  diff.resize(spanZ + 2);
+  const Real h = 1.0 / s, area = h * h, r2 = r * r;
+  const Real zMin = periodic[2] ? -1e300 : 0.0, zMax = periodic[2] ? 1e300 : Real(grid.nz);
+
+  for (int gy = lo[1]; gy <= hi[1]; ++gy)
+    for (int gx = lo[0]; gx <= hi[0]; ++gx) {
+      std::fill(col.begin(), col.end(), 0.0);
+      std::fill(diff.begin(), diff.end(), 0.0);
+      bool any = false;
+      for (int b = 0; b < s; ++b) {
+        const Real dy = gy + (b + 0.5) * h - centre[1];
+        for (int a = 0; a < s; ++a) {
+          const Real dx = gx + (a + 0.5) * h - centre[0];
+          const Real q = r2 - dx * dx - dy * dy;
+          if (q <= 0) continue;
+          const Real half = std::sqrt(q);
+          const Real zlo = std::max(centre[2] - half, zMin), zhi = std::min(centre[2] + half, zMax);
+          if (zhi <= zlo) continue;
+          const int kLo = int(std::floor(zlo)) - lo[2];
+          const int kHi = std::min(int(std::floor(zhi)), hi[2]) - lo[2];
+          any = true;
+          if (kLo == kHi) {
+            col[kLo] += zhi - zlo;
+          } else {
+            col[kLo] += (kLo + lo[2] + 1) - zlo;
+            col[kHi] += zhi - (kHi + lo[2]);
+            diff[kLo + 1] += 1; // cells kLo+1 .. kHi-1 are crossed completely
+            diff[kHi] -= 1;
+          }
+        }
+      }
+      if (!any) continue;
+      const int lx = (gx - lo[0]) % len[0], ly = (gy - lo[1]) % len[1];
+      Real run = 0;
+      for (int k = 0; k < spanZ; ++k) {
+        run += diff[k];
+        const Real v = (col[k] + run) * area;
+        if (v != 0) vol[(std::size_t(k % len[2]) * len[1] + ly) * len[0] + lx] += v;
+      }
+    }
+
+  for (int k = 0; k < len[2]; ++k)
+    for (int j = 0; j < len[1]; ++j)
+      for (int i = 0; i < len[0]; ++i) {
+        const Real v = vol[(std::size_t(k) * len[1] + j) * len[0] + i];
+        if (v <= 1e-14) continue;
+        const int x = periodic[0] ? wrap(lo[0] + i, grid.nx) : lo[0] + i;
+        const int y = periodic[1] ? wrap(lo[1] + j, grid.ny) : lo[1] + j;
+        const int z = periodic[2] ? wrap(lo[2] + k, grid.nz) : lo[2] + k;
+        out.push_back({grid.index(x, y, z), std::min(v, Real(1))});
+      }
+}
+
+void SphereMapper::claim(PsmSlots& slots, std::size_t N, std::size_t cell, std::int32_t pid, Real eps, Real B) {
+  std::uint8_t& k = slots.nOverlap[cell];
+  if (k == 0) slots.epsSum[cell] = 0;
+  slots.epsSum[cell] += eps;
+  if (k < kMaxOverlap) {
+    slots.pid[k * N + cell] = pid;
+    slots.B[k * N + cell] = B;
+    ++k;
+    return;
+  }
+  ++overflow_;
+  int weakest = 0;
+  for (int j = 1; j < kMaxOverlap; ++j)
+    if (slots.B[j * N + cell] < slots.B[weakest * N + cell]) weakest = j;
+  if (B > slots.B[weakest * N + cell]) {
+    slots.pid[weakest * N + cell] = pid;
+    slots.B[weakest * N + cell] = B;
+  }
+}
+
+void SphereMapper::map(const Grid& grid, const std::array<bool, 3>& periodic, const ParticleSet& particles,
+                       const std::vector<Real>& fixedEps, int subSamples, PsmWeighting weighting, Real tau,
+                       PsmSlots& slots) {
+  const std::size_t N = grid.cells();
+  std::memset(slots.nOverlap.data(), 0, N);
+  overflow_ = 0;
+  if (!fixedEps.empty())
+    for (std::size_t n = 0; n < N; ++n)
+      if (fixedEps[n] > 0) claim(slots, N, n, -1, fixedEps[n], psmWeight(weighting, std::min(fixedEps[n], 1.0), tau));
+
+  const std::size_t np = particles.size();
+  perParticle_.resize(np);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::size_t p = 0; p < np; ++p) {
+    perParticle_[p].clear();
+    sphereCellFractions(grid, periodic, &particles.pos[3 * p], particles.radius[p], subSamples, perParticle_[p]);
+  }
+  for (std::size_t p = 0; p < np; ++p)
+    for (const CellFraction& cf : perParticle_[p])
+      claim(slots, N, cf.cell, std::int32_t(p), cf.eps, psmWeight(weighting, cf.eps, tau));
+}
+
+} // namespace lbm

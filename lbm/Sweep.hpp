@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+/*! \file Sweep.hpp
+    \brief The fused pull-stream + collide sweep over all cells and the on-demand moment pass.
+    Building blocks (inline, per cell): gatherCell() pulls f_i(x) = f*_i(x - c_i) from the source
+    array with the face boundaries of Boundary.hpp; collisionIncrement() (Collision.hpp) relaxes a
+    fluid cell; the PSM cell update mixes in the solid operator (Psm.hpp) and adds the momentum
+    exchange to its particles. Pure fluid rows take a vectorised path without PSM or boundary logic. */
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "lbm/Collision.hpp"
+#include "lbm/Fields.hpp"
+#include "lbm/Particles.hpp"
+#include "lbm/SolverParams.hpp"
+
+namespace lbm::detail {
+
+//! Read-only inputs of one sweep.
+struct SweepInput {
+  const Grid* grid = nullptr;
+  const SolverParams* params = nullptr;
+  Relaxation rel;
+  std::array<bool, 3> periodic{};
+  const Real* src = nullptr;       //!< post-collision populations of the previous step
+  Real* dst = nullptr;             //!< receives the post-collision populations of this step
+  const PsmSlots* psm = nullptr;
+  const ParticleSet* particles = nullptr;
+};
+
+//! Reductions of one sweep over the pre-collision moments.
+struct SweepResult {
+  Real maxU2 = 0;               //!< largest |u|^2 of any cell
+  std::size_t nonFinite = 0;    //!< cells whose density was NaN or Inf
+};
+
+//! One LBM step f* -> f*' over all cells (stream, then collide). loads gets one buffer per thread of
+//! 6 (np + 1) values: force (3) and torque (3) per particle, the last entry for the fixed solids;
+//! each buffer is zeroed here, the caller sums them.
+SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& loads);
+
+//! Density and force-corrected velocity u = (j + (1 - B) F / 2) / rho of every cell at the time level
+//! the next step() starts from (stream of the current src, without collision). u is SoA (3 N).
+void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>& u);
+
+} // namespace lbm::detail

@@ -21,6 +21,9 @@ enum class AxisBoundary {
     Pressure, //!< pressure inlet at the lower face, outlet at the upper face (z only)
 };
 
+//! "walls" | "periodic" | "pressure"; throws std::invalid_argument naming the accepted words.
+AxisBoundary axisBoundaryFromString(const std::string& s);
+
 //! Parameters of the coupled fluid, all SI.
 struct CouplerParams {
     std::array<double, 3> boxMin{0, 0, 0}; //!< fluid box lower corner [m]

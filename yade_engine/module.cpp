@@ -70,6 +70,32 @@ void writeSnapshotFromDict(const std::string& path, const py::dict& d, const std
     snapshot::writeSnapshot(path, toSnapshot(a));
 }
 
+#ifdef FLUIDISE_HAVE_COUPLER
+//! (n,3) or (n,) float64 view with its row count checked against n.
+const double* rowsOf(const CArray<double>& a, std::size_t n, std::size_t width, const char* name) {
+    const bool ok = width == 3 ? (a.ndim() == 2 && a.shape(1) == 3 && std::size_t(a.shape(0)) == n)
+                               : (a.ndim() == 1 && std::size_t(a.shape(0)) == n);
+    if (!ok) throw std::invalid_argument(std::string("Coupler.step: '") + name + "' must have shape (" +
+                                         std::to_string(n) + (width == 3 ? ",3)" : ",)"));
+    return a.data();
+}
+
+void couplerStep(Coupler& c, const CArray<double>& pos, const CArray<double>& vel, const CArray<double>& ang,
+                 const CArray<double>& radius, int lbmSteps) {
+    const std::size_t n = radius.ndim() == 1 ? std::size_t(radius.shape(0)) : 0;
+    const double* p = rowsOf(pos, n, 3, "position");
+    const double* v = rowsOf(vel, n, 3, "velocity");
+    const double* w = rowsOf(ang, n, 3, "angular_velocity");
+    const double* r = rowsOf(radius, n, 1, "radius");
+    py::gil_scoped_release release;
+    c.step(n, p, v, w, r, lbmSteps);
+}
+
+py::array_t<double> asRows(const std::vector<double>& v) {
+    return py::array_t<double>({py::ssize_t(v.size() / 3), py::ssize_t(3)}, v.data());
+}
+#endif
+
 } // namespace
 
 PYBIND11_MODULE(_fluidise, m) {
@@ -78,4 +104,53 @@ PYBIND11_MODULE(_fluidise, m) {
     m.def("write_snapshot", &writeSnapshotFromDict, py::arg("path"), py::arg("arrays"), py::arg("source") = "yade",
           py::arg("coupler") = py::none(),
           "Write a schema-v1 snapshot from the dict of arrays made by fluidise.snapshot.gather (atomic).");
+#ifdef FLUIDISE_HAVE_COUPLER
+    py::class_<CouplerParams>(m, "CouplerParams", "Parameters of the coupled fluid (SI units)")
+        .def(py::init<>())
+        .def_readwrite("box_min", &CouplerParams::boxMin)
+        .def_readwrite("box_max", &CouplerParams::boxMax)
+        .def_readwrite("dx", &CouplerParams::dx)
+        .def_readwrite("rho_f", &CouplerParams::rhoF)
+        .def_readwrite("nu_f", &CouplerParams::nuF)
+        .def_readwrite("tau", &CouplerParams::tau)
+        .def_readwrite("collision", &CouplerParams::collision)
+        .def_readwrite("magic", &CouplerParams::magic)
+        .def_readwrite("weighting", &CouplerParams::weighting)
+        .def_property(
+            "boundary", [](const CouplerParams&) { return py::none(); },
+            [](CouplerParams& p, const std::array<std::string, 3>& b) {
+                for (int a = 0; a < 3; ++a) p.boundary[a] = axisBoundaryFromString(b[a]);
+            })
+        .def_readwrite("inlet_pressure", &CouplerParams::inletPressure)
+        .def_readwrite("outlet_pressure", &CouplerParams::outletPressure)
+        .def_readwrite("gravity", &CouplerParams::gravity)
+        .def_readwrite("body_acceleration", &CouplerParams::bodyAcceleration)
+        .def_readwrite("torque", &CouplerParams::torque);
+    py::class_<Coupler>(m, "Coupler", "PSM lattice-Boltzmann fluid: sphere arrays in, forces and torques out (SI)")
+        .def(py::init<const CouplerParams&>())
+        .def_property_readonly("dt_lbm", &Coupler::dtLbm)
+        .def("substeps", &Coupler::substeps, py::arg("dt_dem"))
+        .def_property_readonly("grid_size", &Coupler::gridSize)
+        .def("step", &couplerStep, py::arg("position"), py::arg("velocity"), py::arg("angular_velocity"),
+             py::arg("radius"), py::arg("lbm_steps") = 1)
+        .def("forces", [](const Coupler& c) { return asRows(c.forces()); })
+        .def("torques", [](const Coupler& c) { return asRows(c.torques()); })
+        .def("set_pressures", &Coupler::setPressures, py::arg("inlet"), py::arg("outlet"))
+        .def("max_mach", &Coupler::maxMach)
+        .def_property_readonly("time", &Coupler::time)
+        .def_property_readonly("lbm_step", &Coupler::lbmStep)
+        .def("fluid_profile",
+             [](const Coupler& c) {
+                 const snapshot::Fluid f = c.fluidProfile();
+                 py::dict d;
+                 d["z"] = py::array_t<double>(f.profileZ.size(), f.profileZ.data());
+                 d["pressure"] = py::array_t<double>(f.pressure.size(), f.pressure.data());
+                 d["discharge_velocity"] = py::array_t<double>(f.dischargeVelocity.size(), f.dischargeVelocity.data());
+                 return d;
+             })
+        .def("state", [](const Coupler& c) { const auto s = c.state(); return py::array_t<double>(s.size(), s.data()); })
+        .def("set_state", [](Coupler& c, const CArray<double>& s) {
+            c.setState(std::vector<double>(s.data(), s.data() + s.size()));
+        });
+#endif
 }

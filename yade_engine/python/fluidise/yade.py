@@ -6,13 +6,16 @@ Usage in a YADE script (``yade -n -x script.py``)::
     import fluidise.yade as fy
     engine = fy.PsmEngine(O, domain=((0, 0, 0), (0.01, 0.01, 0.02)), fluid=dict(rho=1000.0, nu=1e-6),
                           resolution=0.16e-3, bc=dict(x="walls", y="walls", z="pressure", inlet=50.0, outlet=0.0))
-    O.engines += [engine.runner()]      # a PyRunner with iterPeriod = n_sub, after NewtonIntegrator
+    engine.attach()        # a PyRunner with iterPeriod = n_sub, inserted before NewtonIntegrator
+    # or: O.engines += [engine.runner()]   (after NewtonIntegrator: the first DEM step has no fluid load)
 
 Once per LBM step the engine gathers every coupled sphere's state (one pass), calls the C++ ``Coupler``
 (mapping, collision, streaming, force reduction, SI conversion, buoyancy) and sets each body's force
 and torque with ``O.forces.setPermF/setPermT``. YADE applies permanent loads on every step until they are
 changed (``ForceResetter`` keeps them), so the load holds for exactly the next n_sub DEM steps; they are
 not kept by ``O.save``/``O.saveTmp``: after loading, call ``engine.exchange()`` once.
+The exchange gathers positions at the start of its interval and advances the fluid by one LBM step with
+them (explicit coupling); the resulting force acts over the following n_sub DEM steps.
 The engine owns the permanent force and torque of the bodies it couples. Fixed bodies get no load.
 """
 import builtins
@@ -53,9 +56,9 @@ class PsmEngine:
                  weighting="tau", torque=True, bodies=None, gravity=None, progress=None):
         if resolution is None or resolution <= 0:
             raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
-        fluid = dict(rho=1000.0, nu=1e-6, **(fluid or {}))
-        bc = dict(x="walls", y="walls", z="pressure", inlet=0.0, outlet=0.0, body_acceleration=(0.0, 0.0, 0.0),
-                  **(bc or {}))
+        fluid = {**dict(rho=1000.0, nu=1e-6), **(fluid or {})}
+        bc = {**dict(x="walls", y="walls", z="pressure", inlet=0.0, outlet=0.0, body_acceleration=(0.0, 0.0, 0.0)),
+              **(bc or {})}
         self.O = O
         self._domain = (tuple(map(float, domain[0])), tuple(map(float, domain[1])))
         p = _fluidise.CouplerParams()
@@ -117,18 +120,29 @@ class PsmEngine:
 
     # -- YADE hook ---------------------------------------------------------------------------------
     def runner(self, dt_dem=None):
-        """The PyRunner to append to O.engines (after NewtonIntegrator).
+        """The PyRunner to add to O.engines.
 
         Fixes n_sub = round(dt_LBM / dt_DEM) (raised by one if the rounded DEM step would exceed the
-        given one) from ``dt_dem`` (default ``O.dt``), sets ``O.dt = dt_LBM / n_sub`` so the fluid and DEM
-        clocks agree, and does a first exchange so the loads act from the first DEM step."""
+        given one) from ``dt_dem`` (default ``O.dt``) and sets ``O.dt = dt_LBM / n_sub`` so the fluid and
+        DEM clocks agree. The runner exchanges at iterations 0, n_sub, 2 n_sub, ... (``initRun``), so every
+        load is held for exactly n_sub DEM steps. Placed before NewtonIntegrator (``attach()`` does that)
+        the loads act from the first step; appended after it (``O.engines += [engine.runner()]``) the
+        first DEM step runs without fluid load and everything else is the same."""
         from yade import PyRunner
         dt_dem = float(dt_dem if dt_dem is not None else self.O.dt)
         self.n_sub = self.coupler.substeps(dt_dem)
         self.O.dt = self.coupler.dt_lbm / self.n_sub
         setattr(builtins, self.name, self)  # PyRunner commands run in YADE's global namespace
-        self.exchange()
-        return PyRunner(command="%s.exchange()" % self.name, iterPeriod=self.n_sub, label=self.name)
+        return PyRunner(command="%s.exchange()" % self.name, iterPeriod=self.n_sub, initRun=True,
+                        label=self.name + "_runner")
+
+    def attach(self, dt_dem=None):
+        """Insert the runner just before NewtonIntegrator in O.engines (the recommended place)."""
+        r = self.runner(dt_dem)
+        engines = list(self.O.engines)
+        idx = next((k for k, e in enumerate(engines) if type(e).__name__ == "NewtonIntegrator"), len(engines))
+        self.O.engines = engines[:idx] + [r] + engines[idx:]
+        return r
 
     @property
     def dt_lbm(self):

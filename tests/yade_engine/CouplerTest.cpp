@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// Coupler without YADE: one sphere; buoyancy, force sign and SI units, sub-cycling, guards, resume.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lbm/LbmSolver.hpp"
+#include "lbm/Units.hpp"
+#include "yade_engine/Coupler.hpp"
+
+using namespace yade_engine;
+using ::testing::HasSubstr;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+//! 16 mm periodic cube at 0.5 mm cells (32^3), water, tau 0.8 -> dt = 0.025 s.
+CouplerParams periodicBox() {
+    CouplerParams p;
+    p.boxMin = {0, 0, 0};
+    p.boxMax = {0.016, 0.016, 0.016};
+    p.dx = 0.5e-3;
+    p.tau = 0.8;
+    p.boundary = {AxisBoundary::Periodic, AxisBoundary::Periodic, AxisBoundary::Periodic};
+    return p;
+}
+
+struct OneSphere {
+    double pos[3] = {0.008, 0.008, 0.008};
+    double vel[3] = {0, 0, 0};
+    double ang[3] = {0, 0, 0};
+    double radius = 2e-3;
+};
+
+} // namespace
+
+TEST(Coupler, StillFluidGivesExactlyTheBuoyancy) {
+    // Reference: Archimedes, F = -rho_f V g. Fluid and sphere at rest: the PSM operator vanishes
+    // identically (f = feq at rest), so only round-off may differ: tolerance 1e-12 relative.
+    CouplerParams p = periodicBox();
+    p.boundary = {AxisBoundary::Walls, AxisBoundary::Walls, AxisBoundary::Walls};
+    p.gravity = {0, 0, -9.81};
+    Coupler c(p);
+    OneSphere s;
+    c.step(1, s.pos, s.vel, s.ang, &s.radius, 3);
+    const double expected = 1000.0 * 4.0 / 3.0 * kPi * std::pow(s.radius, 3) * 9.81;
+    EXPECT_NEAR(c.forces()[2], expected, 1e-12 * expected);
+    EXPECT_NEAR(c.forces()[0], 0.0, 1e-12 * expected);
+    EXPECT_NEAR(c.forces()[1], 0.0, 1e-12 * expected);
+}
+
+TEST(Coupler, DragIsDownstreamAndConvertedWithRhoDx4OverDt2) {
+    // Reference: the lattice solver run directly with the same lattice parameters; the SI force must be
+    // F_lattice rho_f dx^4 / dt^2 (DESIGN.md). Same arithmetic on both sides: tolerance 1e-12 relative.
+    CouplerParams p = periodicBox();
+    p.gravity = {0, 0, 0};
+    p.bodyAcceleration = {1e-4, 0, 0};
+    Coupler c(p);
+    OneSphere s;
+    c.step(1, s.pos, s.vel, s.ang, &s.radius, 30);
+    EXPECT_GT(c.forces()[0], 0.0) << "a fixed sphere in a stream along +x must be dragged along +x";
+
+    const lbm::Units u = lbm::Units::fromViscosity(p.dx, p.nuF, p.tau, p.rhoF);
+    EXPECT_DOUBLE_EQ(c.dtLbm(), 0.3 * p.dx * p.dx / (3 * p.nuF));
+    lbm::SolverParams sp;
+    sp.nx = sp.ny = sp.nz = 32;
+    sp.tau = p.tau;
+    sp.bodyForce[0] = u.forceDensityToLattice(p.rhoF * 1e-4);
+    lbm::LbmSolver solver(sp);
+    const double lp[3] = {16, 16, 16}, lv[3] = {0, 0, 0}, lw[3] = {0, 0, 0}, lr = 4;
+    solver.setParticles(1, lp, lv, lw, &lr);
+    solver.run(30);
+    const double fLattice = solver.particleForces()[0];
+    const double fSI = fLattice * p.rhoF * std::pow(p.dx, 4) / (c.dtLbm() * c.dtLbm());
+    EXPECT_NEAR(c.forces()[0], fSI, 1e-12 * std::abs(fSI));
+}
+
+TEST(Coupler, SubstepsRoundAndNeverLengthenTheDemStep) {
+    Coupler c(periodicBox()); // dt_LBM = 0.025 s
+    EXPECT_EQ(c.substeps(0.025 / 400), 400);
+    EXPECT_EQ(c.substeps(0.025 / 399.6), 400);  // rounds to 400: dt_LBM/400 is shorter than asked
+    EXPECT_EQ(c.substeps(0.025 / 400.3), 401);  // round gives 400, which would lengthen the step: 401
+    EXPECT_EQ(c.substeps(0.025), 1);
+    try {
+        c.substeps(0.06);
+        FAIL() << "n_sub = 0 must be refused";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_THAT(e.what(), HasSubstr("lower O.dt"));
+    }
+}
+
+TEST(Coupler, RefusesBadParameters) {
+    CouplerParams p = periodicBox();
+    p.tau = 0.5;
+    EXPECT_THROW({ Coupler c(p); }, std::invalid_argument);
+    p = periodicBox();
+    p.boxMax[1] = 0.01601; // not a multiple of dx
+    try {
+        Coupler c(p);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_THAT(e.what(), HasSubstr("not a multiple of resolution"));
+    }
+    p = periodicBox();
+    p.boundary[0] = AxisBoundary::Pressure;
+    EXPECT_THROW({ Coupler c(p); }, std::invalid_argument);
+    EXPECT_THROW(axisBoundaryFromString("wal"), std::invalid_argument);
+}
+
+TEST(Coupler, ParticleEscapingTheBoxStopsTheRun) {
+    CouplerParams p = periodicBox();
+    p.boundary = {AxisBoundary::Walls, AxisBoundary::Walls, AxisBoundary::Pressure};
+    Coupler c(p);
+    OneSphere s;
+    s.pos[2] = 0.0165; // above the outlet
+    try {
+        c.step(1, s.pos, s.vel, s.ang, &s.radius);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_THAT(e.what(), HasSubstr("escaped the fluid box"));
+    }
+}
+
+TEST(Coupler, StateRestoresTheRunBitIdentically) {
+    // Reference: an unbroken run. The state holds every population and the step count, so the resumed
+    // run must be bit-identical (tolerance 0).
+    CouplerParams p = periodicBox();
+    p.bodyAcceleration = {1e-4, 0, 0};
+    OneSphere s;
+    Coupler a(p);
+    a.step(1, s.pos, s.vel, s.ang, &s.radius, 10);
+    const std::vector<double> saved = a.state();
+    a.step(1, s.pos, s.vel, s.ang, &s.radius, 5);
+
+    Coupler b(p);
+    b.setState(saved);
+    b.step(1, s.pos, s.vel, s.ang, &s.radius, 5);
+    EXPECT_EQ(a.lbmStep(), b.lbmStep());
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(a.forces()[k], b.forces()[k]);
+}
+
+TEST(Coupler, FluidProfileIsInSI) {
+    // A column with an imposed excess pressure drop and no grains: the inlet/outlet values come back
+    // unchanged and every slice lies inside the box (profile z in m, increasing).
+    CouplerParams p = periodicBox();
+    p.boundary = {AxisBoundary::Walls, AxisBoundary::Walls, AxisBoundary::Pressure};
+    p.inletPressure = 1e-3;
+    p.outletPressure = 0;
+    Coupler c(p);
+    c.step(0, nullptr, nullptr, nullptr, nullptr, 2);
+    const snapshot::Fluid f = c.fluidProfile();
+    ASSERT_EQ(f.profileZ.size(), 32u);
+    EXPECT_DOUBLE_EQ(f.profileZ.front(), 0.25e-3);
+    EXPECT_DOUBLE_EQ(f.inletPressure, 1e-3);
+    EXPECT_DOUBLE_EQ(f.dt, c.dtLbm());
+    EXPECT_GT(f.pressure.front(), f.pressure.back());
+}

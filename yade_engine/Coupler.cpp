@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+#include "yade_engine/Coupler.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "lbm/LbmSolver.hpp"
+#include "lbm/Units.hpp"
+
+namespace yade_engine {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+lbm::CollisionModel collisionOf(const std::string& s) {
+    if (s == "trt") return lbm::CollisionModel::TRT;
+    if (s == "bgk") return lbm::CollisionModel::BGK;
+    throw std::invalid_argument("Coupler: collision must be \"trt\" or \"bgk\", got \"" + s + "\"");
+}
+
+lbm::PsmWeighting weightingOf(const std::string& s) {
+    if (s == "tau") return lbm::PsmWeighting::TauDependent;
+    if (s == "eps") return lbm::PsmWeighting::SolidFraction;
+    throw std::invalid_argument("Coupler: weighting must be \"tau\" or \"eps\", got \"" + s + "\"");
+}
+
+int cellsAlong(const CouplerParams& p, int a) {
+    static const char* axis[] = {"x", "y", "z"};
+    const double extent = p.boxMax[a] - p.boxMin[a];
+    if (!(extent > 0))
+        throw std::invalid_argument(std::string("Coupler: domain extent along ") + axis[a] + " must be > 0");
+    const double cells = extent / p.dx;
+    const long n = std::lround(cells);
+    if (n < 1 || std::abs(cells - double(n)) > 1e-6 * cells)
+        throw std::invalid_argument(std::string("Coupler: domain extent along ") + axis[a] + " (" +
+                                    std::to_string(extent) + " m) is not a multiple of resolution dx = " +
+                                    std::to_string(p.dx) + " m");
+    return int(n);
+}
+
+} // namespace
+
+AxisBoundary axisBoundaryFromString(const std::string& s) {
+    if (s == "walls" || s == "wall") return AxisBoundary::Walls;
+    if (s == "periodic") return AxisBoundary::Periodic;
+    if (s == "pressure") return AxisBoundary::Pressure;
+    throw std::invalid_argument("Coupler: boundary must be \"walls\", \"periodic\" or \"pressure\", got \"" + s + "\"");
+}
+
+struct Coupler::Impl {
+    CouplerParams p;
+    lbm::Units units;
+    lbm::LbmSolver solver;
+    std::vector<double> lpos, lvel, lang, lrad; // lattice-unit copies of the particle arrays
+    std::vector<double> forces, torques;        // SI
+    bool warnedSmall = false;
+
+    static lbm::SolverParams solverParams(const CouplerParams& p, const lbm::Units& u) {
+        lbm::SolverParams s;
+        s.nx = cellsAlong(p, 0);
+        s.ny = cellsAlong(p, 1);
+        s.nz = cellsAlong(p, 2);
+        s.collision = collisionOf(p.collision);
+        s.tau = p.tau;
+        s.magic = p.magic;
+        s.weighting = weightingOf(p.weighting);
+        s.computeTorque = p.torque;
+        for (int a = 0; a < 3; ++a) {
+            lbm::FaceBoundary lo, hi;
+            switch (p.boundary[a]) {
+            case AxisBoundary::Periodic: lo.kind = hi.kind = lbm::BoundaryKind::Periodic; break;
+            case AxisBoundary::Walls: lo.kind = hi.kind = lbm::BoundaryKind::Wall; break;
+            case AxisBoundary::Pressure:
+                if (a != 2) throw std::invalid_argument("Coupler: pressure boundaries are on the z faces only");
+                lo.kind = hi.kind = lbm::BoundaryKind::Pressure;
+                lo.density = u.densityForPressure(p.inletPressure);
+                hi.density = u.densityForPressure(p.outletPressure);
+                break;
+            }
+            s.faces[2 * a] = lo;
+            s.faces[2 * a + 1] = hi;
+        }
+        const double fd = u.forceDensityToLattice(p.rhoF * 1.0); // lattice force density per (m/s^2)
+        for (int a = 0; a < 3; ++a) s.bodyForce[a] = fd * p.bodyAcceleration[a];
+        return s;
+    }
+
+    static lbm::Units makeUnits(const CouplerParams& p) {
+        if (!(p.dx > 0)) throw std::invalid_argument("Coupler: resolution dx must be > 0");
+        if (!(p.nuF > 0)) throw std::invalid_argument("Coupler: fluid viscosity nu must be > 0");
+        if (!(p.rhoF > 0)) throw std::invalid_argument("Coupler: fluid density rho must be > 0");
+        if (!(p.tau > 0.5))
+            throw std::invalid_argument("Coupler: tau = " + std::to_string(p.tau) +
+                                        " must exceed 1/2 (the lattice viscosity (tau - 1/2)/3 must be positive)");
+        return lbm::Units::fromViscosity(p.dx, p.nuF, p.tau, p.rhoF);
+    }
+
+    explicit Impl(const CouplerParams& params)
+        : p(params), units(makeUnits(params)), solver(solverParams(params, units)) {
+        solver.initialiseEquilibrium(1.0, lbm::Vec3::Zero());
+    }
+
+    //! SI arrays -> lattice copies; wraps periodic axes; throws if a centre left the fluid box.
+    void toLattice(std::size_t n, const double* pos, const double* vel, const double* ang, const double* rad) {
+        lpos.resize(3 * n);
+        lvel.resize(3 * n);
+        lang.resize(3 * n);
+        lrad.resize(n);
+        const int ncell[3] = {solver.grid().nx, solver.grid().ny, solver.grid().nz};
+        double smallest = 1e300;
+        for (std::size_t k = 0; k < n; ++k) {
+            for (int a = 0; a < 3; ++a) {
+                double x = (pos[3 * k + a] - p.boxMin[a]) / p.dx;
+                if (p.boundary[a] == AxisBoundary::Periodic) {
+                    x = std::fmod(x, double(ncell[a]));
+                    if (x < 0) x += ncell[a];
+                } else if (!(x >= 0 && x <= ncell[a])) {
+                    std::ostringstream m;
+                    m << "Coupler: particle " << k << " escaped the fluid box: its centre " << "xyz"[a] << " = "
+                      << pos[3 * k + a] << " m is outside [" << p.boxMin[a] << ", " << p.boxMax[a]
+                      << "] m (close the box with a wall or sieve, or lower the gradient)";
+                    throw std::runtime_error(m.str());
+                }
+                lpos[3 * k + a] = x;
+                lvel[3 * k + a] = units.velocityToLattice(vel[3 * k + a]);
+                lang[3 * k + a] = ang ? ang[3 * k + a] * units.dt() : 0.0;
+            }
+            lrad[k] = rad[k] / p.dx;
+            smallest = std::min(smallest, 2 * lrad[k]);
+        }
+        if (!warnedSmall && n > 0 && smallest < 3.0) {
+            std::fprintf(stderr, "[fluidise] warning: the smallest grain spans %.2f cells (< 3): its drag is "
+                                 "poorly resolved; refine dx\n", smallest);
+            warnedSmall = true;
+        }
+    }
+};
+
+Coupler::Coupler(const CouplerParams& params) : impl_(std::make_unique<Impl>(params)) {}
+Coupler::~Coupler() = default;
+Coupler::Coupler(Coupler&&) noexcept = default;
+Coupler& Coupler::operator=(Coupler&&) noexcept = default;
+
+double Coupler::dtLbm() const { return impl_->units.dt(); }
+
+int Coupler::substeps(double dtDem) const {
+    if (!(dtDem > 0)) throw std::invalid_argument("Coupler: the DEM time step must be > 0");
+    const double ratio = dtLbm() / dtDem;
+    long n = std::lround(ratio);
+    if (n < 1) {
+        std::ostringstream m;
+        m << "Coupler: the DEM step " << dtDem << " s exceeds twice the LBM step " << dtLbm()
+          << " s (n_sub = round(dt_LBM/dt_DEM) = 0): lower O.dt, or raise tau or dx";
+        throw std::invalid_argument(m.str());
+    }
+    if (dtLbm() / double(n) > dtDem * (1 + 1e-12)) ++n; // never lengthen the DEM step the user chose
+    return int(n);
+}
+
+std::array<int, 3> Coupler::gridSize() const {
+    const auto& g = impl_->solver.grid();
+    return {g.nx, g.ny, g.nz};
+}
+
+void Coupler::step(std::size_t n, const double* position, const double* velocity, const double* angularVelocity,
+                   const double* radius, int lbmSteps) {
+    if (lbmSteps < 1) throw std::invalid_argument("Coupler::step: lbm_steps must be >= 1");
+    Impl& d = *impl_;
+    d.toLattice(n, position, velocity, angularVelocity, radius);
+    d.solver.setParticles(n, d.lpos.data(), d.lvel.data(), d.p.torque ? d.lang.data() : nullptr, d.lrad.data());
+    d.solver.run(lbmSteps);
+
+    const auto& fl = d.solver.particleForces();
+    const auto& tl = d.solver.particleTorques();
+    d.forces.resize(3 * n);
+    d.torques.assign(3 * n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double r = radius[k];
+        const double buoyantMass = d.p.rhoF * 4.0 / 3.0 * kPi * r * r * r; // rho_f V_p
+        for (int a = 0; a < 3; ++a) {
+            d.forces[3 * k + a] = d.units.forceToSI(fl[3 * k + a]) - buoyantMass * d.p.gravity[a];
+            if (d.p.torque) d.torques[3 * k + a] = d.units.torqueToSI(tl[3 * k + a]);
+        }
+    }
+}
+
+const std::vector<double>& Coupler::forces() const { return impl_->forces; }
+const std::vector<double>& Coupler::torques() const { return impl_->torques; }
+
+void Coupler::setPressures(double inlet, double outlet) {
+    Impl& d = *impl_;
+    if (d.p.boundary[2] != AxisBoundary::Pressure)
+        throw std::invalid_argument("Coupler::setPressures: the z faces are not pressure boundaries");
+    d.p.inletPressure = inlet;
+    d.p.outletPressure = outlet;
+    d.solver.setFaceDensity(lbm::Face::ZMin, d.units.densityForPressure(inlet));
+    d.solver.setFaceDensity(lbm::Face::ZMax, d.units.densityForPressure(outlet));
+}
+
+double Coupler::maxMach() const { return impl_->solver.mach(); }
+double Coupler::time() const { return double(impl_->solver.stepCount()) * dtLbm(); }
+std::int64_t Coupler::lbmStep() const { return std::int64_t(impl_->solver.stepCount()); }
+
+snapshot::Fluid Coupler::fluidProfile() const {
+    Impl& d = *impl_;
+    const lbm::SliceProfiles s = d.solver.sliceProfiles();
+    snapshot::Fluid f;
+    f.rhoF = d.p.rhoF;
+    f.nuF = d.p.nuF;
+    f.inletPressure = d.p.inletPressure;
+    f.outletPressure = d.p.outletPressure;
+    f.dx = d.p.dx;
+    f.dt = dtLbm();
+    for (std::size_t k = 0; k < s.z.size(); ++k) {
+        f.profileZ.push_back(d.p.boxMin[2] + d.units.lengthToSI(s.z[k]));
+        f.pressure.push_back(d.units.pressureToSI(s.pressure[k]));
+        f.dischargeVelocity.push_back(d.units.velocityToSI(s.superficialVelocity[k]));
+    }
+    return f;
+}
+
+std::vector<double> Coupler::state() const {
+    const auto& f = impl_->solver.populations();
+    std::vector<double> s;
+    s.reserve(f.size() + 1);
+    s.push_back(double(impl_->solver.stepCount()));
+    s.insert(s.end(), f.begin(), f.end());
+    return s;
+}
+
+void Coupler::setState(const std::vector<double>& s) {
+    if (s.empty()) throw std::invalid_argument("Coupler::setState: empty state");
+    impl_->solver.setPopulations(s.data() + 1, s.size() - 1);
+    impl_->solver.setStepCount(std::uint64_t(s[0]));
+}
+
+} // namespace yade_engine

@@ -196,10 +196,10 @@ std::string Reader::stringAttr(const char* name) const {
     }
     const std::size_t size = H5Tget_size(ft.get());
     if (size == 0 || size > kMaxStringAttr) fail(file, obj, "string attribute of unreasonable size");
-    check(H5Tset_size(mt.get(), size), file, obj, "cannot build a string type");
-    check(H5Tset_strpad(mt.get(), H5T_STR_NULLPAD), file, obj, "cannot build a string type");
+    Handle fixed(H5Tcopy(ft.get()), H5Tclose); // same size and padding as stored: no conversion
+    if (!fixed.valid()) fail(file, obj, "cannot build a string type");
     std::vector<char> buf(size + 1, '\0');
-    check(H5Aread(a.get(), mt.get(), buf.data()), file, obj, "cannot read attribute");
+    check(H5Aread(a.get(), fixed.get(), buf.data()), file, obj, "cannot read attribute");
     return std::string(buf.data());
 }
 
@@ -255,12 +255,14 @@ void Writer::int64Attr(const char* name, std::int64_t value) const {
 }
 
 void Writer::stringAttr(const char* name, const std::string& value) const {
+    // Fixed-length (value + NUL), UTF-8: stored inline in the attribute. Variable-length strings
+    // live in the global heap, whose reader in HDF5 1.10.8 can loop forever on a corrupted file.
     const std::string obj = "attribute " + std::string(name) + " of " + path;
     Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
-    if (!t.valid() || H5Tset_size(t.get(), H5T_VARIABLE) < 0 || H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0)
+    if (!t.valid() || H5Tset_size(t.get(), value.size() + 1) < 0 || H5Tset_strpad(t.get(), H5T_STR_NULLTERM) < 0 ||
+        H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0)
         fail(file, obj, "cannot build a string type");
-    const char* p = value.c_str();
-    writeAttr(*this, name, t.get(), &p, 1, true);
+    writeAttr(*this, name, t.get(), value.c_str(), 1, true);
 }
 
 } // namespace snapshot::h5

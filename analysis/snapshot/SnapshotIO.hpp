@@ -32,7 +32,8 @@ Snapshot readSnapshot(const std::string& path);
 
 //! Validates then writes atomically: to "PATH.tmp.<pid>" in the same folder, fsync, then rename
 //! over PATH; the temporary is removed on any failure (PATH is then untouched). Doubles are stored
-//! as native double, ids as int64, periodic as int, strings as variable-length UTF-8; empty contact
+//! as native double, ids as int64, periodic as int, strings as fixed-length NUL-terminated UTF-8
+//! (read: fixed or variable length); empty contact
 //! lists as (0) and (0,3) datasets.
 void writeSnapshot(const std::string& path, const Snapshot& snap);
 

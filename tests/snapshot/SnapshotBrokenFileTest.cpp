@@ -80,13 +80,16 @@ public:
         H5Sclose(s);
     }
 
-    void stringAttr(const char* obj, const char* name, const std::string& value) {
+    //! Replaces a string attribute, fixed-length (no NUL) or variable-length (as h5py writes).
+    void stringAttr(const char* obj, const char* name, const std::string& value, bool variable = false) {
         EXPECT_GE(H5Adelete_by_name(f_, obj, name, H5P_DEFAULT), 0);
         const hid_t t = H5Tcopy(H5T_C_S1);
-        H5Tset_size(t, value.size());
+        H5Tset_size(t, variable ? H5T_VARIABLE : value.size());
+        if (variable) H5Tset_cset(t, H5T_CSET_UTF8);
         const hid_t s = H5Screate(H5S_SCALAR);
         const hid_t a = H5Acreate_by_name(f_, obj, name, t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        EXPECT_GE(H5Awrite(a, t, value.data()), 0);
+        const char* p = value.c_str();
+        EXPECT_GE(H5Awrite(a, t, variable ? static_cast<const void*>(&p) : value.data()), 0);
         H5Aclose(a);
         H5Sclose(s);
         H5Tclose(t);
@@ -245,10 +248,13 @@ TEST_F(BrokenSnapshot, WrongFormatAttribute) {
     expectError("attribute format of /", "is \"yade-snapshot\", expected \"fluidise-snapshot\"");
 }
 
-TEST_F(BrokenSnapshot, FixedLengthFormatStringIsAccepted) {
-    // h5py and other writers may store fixed-length strings; same value, other storage.
+TEST_F(BrokenSnapshot, OtherStringStoragesAreAccepted) {
+    // Same values, stored as other writers do: fixed-length without NUL, variable-length (h5py).
     Surgery(path_).stringAttr("/", "format", "fluidise-snapshot");
-    EXPECT_EQ(snapshot::readSnapshot(path_).particles.size(), kN);
+    Surgery(path_).stringAttr("/", "source", "yade", true);
+    const snapshot::Snapshot s = snapshot::readSnapshot(path_);
+    EXPECT_EQ(s.particles.size(), kN);
+    EXPECT_EQ(s.source, "yade");
 }
 
 TEST_F(BrokenSnapshot, MissingAttribute) {

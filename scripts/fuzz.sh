@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Builds the libFuzzer targets into build-fuzz/ (clang, ASan + UBSan, libraries instrumented for
+# coverage) and runs each for a bounded time. Usage: scripts/fuzz.sh [seconds per target, 60]
+# The committed seed corpus fuzz/corpus/<target>/ is copied to fuzz-corpus-tmp/<target>/ (ignored
+# by git), where new inputs accumulate; crash inputs go to build-fuzz/artifacts/<target>/.
+# Exit status 1 if any target found a crash.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+seconds="${1:-60}"
+build="$root/build-fuzz"
+san="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san" -DFLUIDISE_FUZZ=ON -DBUILD_TESTING=OFF \
+  -DFLUIDISE_BUILD_PYTHON=OFF -DFLUIDISE_BENCH=OFF >/dev/null
+cmake --build "$build" -j1 --target fuzz_liggghts fuzz_snapshot
+
+status=0
+for target in liggghts snapshot; do
+  corpus="$root/fuzz-corpus-tmp/$target"
+  artifacts="$build/artifacts/$target"
+  mkdir -p "$corpus" "$artifacts"
+  cp -n "$root/fuzz/corpus/$target/"* "$corpus/" 2>/dev/null || true
+  echo "== fuzz_$target for ${seconds} s ==" >&2
+  if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus"; then
+    echo "fuzz_$target: crash, see $artifacts/" >&2
+    status=1
+  fi
+done
+exit $status

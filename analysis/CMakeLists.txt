@@ -16,7 +16,7 @@ target_include_directories(analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(analysis PUBLIC snapshot Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fluidise_warnings)
 
 # fluidise: the command-line tool (needs the HDF5 I/O and the importers)
-if(TARGET importers AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+if(TARGET importers)
   find_package(Boost REQUIRED COMPONENTS program_options)
   add_executable(fluidise cli/main.cpp cli/AnalyseCommand.cpp cli/InfoCommand.cpp cli/ConvertCommand.cpp
                  cli/CliSupport.cpp)

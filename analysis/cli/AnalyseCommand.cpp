@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// `fluidise analyse SNAPSHOT... [options]`: the per-layer table of a snapshot series.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <boost/program_options.hpp>
+
+#include "CliSupport.hpp"
+#include "LayerAnalysis.hpp"
+#include "snapshot/SnapshotIO.hpp"
+
+namespace po = boost::program_options;
+
+namespace cli {
+
+namespace {
+
+po::options_description analyseOptions() {
+    po::options_description d(
+        "usage: fluidise analyse SNAPSHOT... [options]\n"
+        "Per-layer micromechanics of HDF5 snapshots (one table row per snapshot and layer, plus a\n"
+        "whole-bed row); several snapshots form a series (e.g. one per gradient stage).\n"
+        "Layer 1 is the top slab. Conventions, columns and JSON keys: analysis/README.md.\noptions");
+    d.add_options()("help,h", "this help")
+        ("reference", po::value<std::string>(), "reference snapshot: its slab bounds are reused and B_R is computed against it")
+        ("layers", po::value<int>()->default_value(10), "number of slabs n_L")
+        ("axis", po::value<std::string>()->default_value("z"), "layering axis: x, y or z (gravity along it)")
+        ("z-range", po::value<std::string>(), "A B: bed floor and top [m] (default box floor and max(z + r))")
+        ("exclude-bottom", po::value<double>()->default_value(0.0), "height [m] of an excluded bottom boundary slab")
+        ("slide-tol", po::value<double>()->default_value(1e-3), "a contact slides when Si >= 1 - tol")
+        ("hist-bins", po::value<int>()->default_value(20), "bins of the Si histogram over [0, 1)")
+        ("metrics", po::value<std::string>(), "comma list of z,ms,si,r,br,stress,void,ihyd (default: all the inputs allow)")
+        ("format", po::value<std::string>(), "csv or json (default: json if -o ends in .json, else csv)")
+        ("output,o", po::value<std::string>(), "output file (written atomically; default stdout)")
+        ("critical", "onset per layer: where R falls through 1, Ms through 0.75, sigma'/sigma'0 below 0.05 (JSON)");
+    return d;
+}
+
+snapshot::Snapshot load(const std::string& path) {
+    try {
+        return snapshot::readSnapshot(path);
+    } catch (const snapshot::SnapshotError& e) {
+        throw InputError(e.what());
+    }
+}
+
+} // namespace
+
+int runAnalyse(int argc, char** argv) {
+    return guarded("analyse", [&] {
+        const auto args = foldMultiValues(argc, argv, {{"--z-range", 2}});
+        const auto desc = analyseOptions();
+        po::options_description all;
+        all.add(desc).add_options()("snapshot", po::value<std::vector<std::string>>());
+        po::positional_options_description pos;
+        pos.add("snapshot", -1);
+        po::variables_map vm;
+        po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+        po::notify(vm);
+        if (vm.count("help")) {
+            std::cout << desc << '\n';
+            return kExitOk;
+        }
+        if (!vm.count("snapshot")) throw UsageError("no SNAPSHOT given");
+        const auto files = vm["snapshot"].as<std::vector<std::string>>();
+
+        analysis::LayerAnalysis::Params p;
+        p.layers.layers = vm["layers"].as<int>();
+        const std::string axis = vm["axis"].as<std::string>();
+        if (axis != "x" && axis != "y" && axis != "z") throw UsageError("--axis: '" + axis + "' is not x, y or z");
+        p.layers.axis = axis[0] - 'x';
+        if (vm.count("z-range")) {
+            const auto v = parseNumbers("--z-range", vm["z-range"].as<std::string>(), 2);
+            if (!(v[1] > v[0])) throw UsageError("--z-range: top must be above the floor");
+            p.layers.floor = v[0];
+            p.layers.top = v[1];
+        }
+        p.layers.excludeBottom = vm["exclude-bottom"].as<double>();
+        p.slideTolerance = vm["slide-tol"].as<double>();
+        p.histogramBins = vm["hist-bins"].as<int>();
+        const bool explicitMetrics = vm.count("metrics") > 0;
+        if (explicitMetrics) {
+            try {
+                p.metrics = analysis::MetricSet::parse(vm["metrics"].as<std::string>());
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(e.what());
+            }
+        }
+        const bool critical = vm.count("critical") > 0;
+        std::string format;
+        const std::string out = vm.count("output") ? vm["output"].as<std::string>() : "";
+        const bool jsonName = out.size() > 5 && out.compare(out.size() - 5, 5, ".json") == 0;
+        if (vm.count("format")) format = vm["format"].as<std::string>();
+        else format = (jsonName || critical) ? "json" : "csv";
+        if (format != "csv" && format != "json") throw UsageError("--format: '" + format + "' is not csv or json");
+        if (critical && format != "json") throw UsageError("--critical is reported in JSON: use --format json");
+
+        std::unique_ptr<analysis::LayerAnalysis> la;
+        try {
+            la = std::make_unique<analysis::LayerAnalysis>(p);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
+        }
+
+        std::optional<snapshot::Snapshot> ref;
+        std::optional<analysis::SnapshotRow> refRow;
+        if (vm.count("reference")) {
+            const std::string rf = vm["reference"].as<std::string>();
+            ref = load(rf);
+            try {
+                la->setReference(*ref);
+                if (critical) {
+                    auto sp = p;
+                    sp.metrics = analysis::MetricSet::none();
+                    sp.metrics.stress = true;
+                    refRow = analysis::LayerAnalysis(sp).compute(*ref, rf);
+                }
+            } catch (const std::invalid_argument& e) {
+                throw InputError(rf + ": " + e.what());
+            }
+        } else if (explicitMetrics && p.metrics.br) {
+            std::cerr << "fluidise analyse: note: B_R needs --reference; omitted\n";
+        }
+
+        analysis::LayerTable table;
+        for (const auto& f : files) {
+            const auto snap = load(f);
+            if (explicitMetrics && p.metrics.ihyd && !snap.fluid)
+                std::cerr << "fluidise analyse: note: " << f << " has no /fluid; i_hyd omitted\n";
+            if (explicitMetrics && p.metrics.ihyd && snap.fluid && p.layers.axis != 2)
+                std::cerr << "fluidise analyse: note: i_hyd needs --axis z; omitted\n";
+            try {
+                table.snapshots.push_back(la->compute(snap, f));
+            } catch (const std::invalid_argument& e) {
+                throw InputError(f + ": " + e.what());
+            }
+        }
+        if (critical) {
+            std::vector<double> sigma0;
+            if (refRow && refRow->bed.sigma) {
+                for (const auto& l : refRow->layers) sigma0.push_back((*l.sigma)[p.layers.axis]);
+                sigma0.push_back((*refRow->bed.sigma)[p.layers.axis]);
+            }
+            table.critical.emplace();
+            table.critical->compute(table.snapshots, sigma0);
+        }
+        auto write = [&](std::ostream& os) {
+            if (format == "json") table.writeJson(os);
+            else table.writeCsv(os);
+        };
+        if (out.empty()) write(std::cout);
+        else writeAtomically(out, write);
+        return kExitOk;
+    });
+}
+
+} // namespace cli

@@ -7,7 +7,6 @@ fluidise_add_gtest(analysis_tests
           HydraulicGradientTest.cpp CriticalOnsetTest.cpp LayerTableTest.cpp
   LIBS analysis nlohmann_json::nlohmann_json
   LABELS "unit;analysis")
-set(label_lists "analysis_tests_TESTS")
 
 if(TARGET fluidise)
   # the built executable: exit codes, messages, outputs
@@ -17,7 +16,6 @@ if(TARGET fluidise)
     LABELS "unit;analysis")
   target_compile_definitions(analysis_cli_tests PRIVATE FLUIDISE_EXE="$<TARGET_FILE:fluidise>")
   add_dependencies(analysis_cli_tests fluidise)
-  list(APPEND label_lists "analysis_cli_tests_TESTS")
 
   # cross-check with LIGGGHTS's own computes on the liggghts_small fixture packing (tests/snapshot)
   add_executable(analysis_liggghts_tests LiggghtsCrossCheckTest.cpp)
@@ -32,10 +30,3 @@ if(TARGET fluidise)
   set_tests_properties(analysis_liggghts_crosscheck PROPERTIES LABELS "analysis;liggghts"
                        FIXTURES_REQUIRED liggghts_small TIMEOUT 120)
 endif()
-
-# A label list passed through gtest_discover_tests PROPERTIES is split into separate arguments (the
-# tests would get "unit" only), so the labels of the discovered tests are set by a ctest include file
-# read after the discovery files, from the test lists they define (<target>_TESTS).
-set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/analysis_labels.cmake)
-file(WRITE ${labels_file} "foreach(t IN LISTS ${label_lists})\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"unit;analysis\")\nendforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})

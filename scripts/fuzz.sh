@@ -15,6 +15,16 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILE
   -DFLUIDISE_BUILD_PYTHON=OFF -DFLUIDISE_BENCH=OFF >/dev/null
 cmake --build "$build" -j1 --target fuzz_liggghts fuzz_snapshot
 
+# fuzz_snapshot runs HDF5 (not instrumented) on hostile files. Two settings make ASan judge
+# HDF5-internal behaviour as a release build would, without hiding bugs of ours:
+#  - allocator_may_return_null=1: HDF5 mallocs sizes read from corrupted headers (e.g. 270 TB in
+#    H5HL_protect) and handles the NULL; our own allocations are bounded by the reader and
+#    would surface as an uncaught std::bad_alloc;
+#  - full malloc stacks (fast_unwind_on_malloc=0), so that the suppressions of leaks inside
+#    HDF5's own error paths (fuzz/lsan.supp) match those call chains only.
+asan_liggghts="detect_leaks=1"
+asan_snapshot="detect_leaks=1:allocator_may_return_null=1:fast_unwind_on_malloc=0"
+
 status=0
 for target in liggghts snapshot; do
   corpus="$root/fuzz-corpus-tmp/$target"
@@ -22,7 +32,9 @@ for target in liggghts snapshot; do
   mkdir -p "$corpus" "$artifacts"
   cp -n "$root/fuzz/corpus/$target/"* "$corpus/" 2>/dev/null || true
   echo "== fuzz_$target for ${seconds} s ==" >&2
-  if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  asan="asan_$target"
+  if ! ASAN_OPTIONS="${!asan}" LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp" \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "$build/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus"; then
     echo "fuzz_$target: crash, see $artifacts/" >&2

@@ -22,7 +22,7 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(FLUIDISE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "build-tree Python package root")
-pybind11_add_module(_fluidise module.cpp)
+pybind11_add_module(_fluidise NO_EXTRAS module.cpp) # NO_EXTRAS: no LTO (its lto-wrapper warns), no strip
 target_link_libraries(_fluidise PRIVATE yade_engine fluidise_warnings)
 set_target_properties(_fluidise PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLUIDISE_PYTHON_DIR}/fluidise)
 

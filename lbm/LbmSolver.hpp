@@ -16,7 +16,7 @@
       1. for every cell: pull streaming f_i(x, t) = f*_i(x - c_i, t - 1) from the post-collision
          array, with the face boundaries (bounce-back / anti-bounce-back) applied to populations that
          would come from outside the box;
-      2. moments rho, u = (j + (1 - B) F / 2) / rho; non-finite and Mach reductions;
+      2. moments rho, u = (j + F / 2) / rho (Guo); non-finite and Mach reductions;
       3. collision f* = f + (1 - B) Delta^{BGK|TRT, Guo} + sum_s B_s Omega^s_s (Psm.hpp), and the
          momentum exchange of each slot added to its particle's force and torque;
       4. swap of the population buffers, step count + 1, per-thread force sums reduced;

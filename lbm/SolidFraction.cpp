@@ -125,7 +125,7 @@ void SphereMapper::map(const Grid& grid, const std::array<bool, 3>& periodic, co
 
   const std::size_t np = particles.size();
   perParticle_.resize(np);
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (np >= 64)
   for (std::size_t p = 0; p < np; ++p) {
     perParticle_[p].clear();
     sphereCellFractions(grid, periodic, &particles.pos[3 * p], particles.radius[p], subSamples, perParticle_[p]);

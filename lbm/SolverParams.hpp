@@ -21,7 +21,8 @@ struct SolverParams {
 
   PsmWeighting weighting = PsmWeighting::TauDependent;  //!< B(eps, tau)
   SolidOperator solidOperator = SolidOperator::NobleTorczynski; //!< Omega^s variant
-  int subSamples = 8;                                    //!< sphere mapping: s x s sample columns per cell (>= 1)
+  int subSamples = 12;                                   //!< sphere mapping: s x s sample columns per cell (>= 1); 12 keeps the
+                                                         //!< sphere volume within 5e-4 (8: 1.1e-3, cost ~ s^2)
   bool computeTorque = true;                             //!< false: skip the torque sum (rotations blocked)
 
   std::array<FaceBoundary, 6> faces{};                   //!< indexed by int(Face); default all periodic

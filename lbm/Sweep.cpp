@@ -111,8 +111,8 @@ inline void updateCell(const SweepInput& in, int x, int y, int z, Real* out, std
   const Real Bsum = nOver ? cellWeight(psm, N, n, scale) : 0;
   const Real fluid = 1 - Bsum;
   const Real* F = prm.bodyForce;
-  const Real ux = (jx + 0.5 * fluid * F[0]) / rho, uy = (jy + 0.5 * fluid * F[1]) / rho,
-             uz = (jz + 0.5 * fluid * F[2]) / rho;
+  // Guo velocity with the full force: then (1 - B) Delta adds exactly (1 - B) F of momentum (walberla PSMSweep).
+  const Real ux = (jx + 0.5 * F[0]) / rho, uy = (jy + 0.5 * F[1]) / rho, uz = (jz + 0.5 * F[2]) / rho;
   if (!(rho - rho == 0)) ++res.nonFinite;
   res.maxU2 = std::max(res.maxU2, ux * ux + uy * uy + uz * uz);
   collisionIncrement(in.rel, f, rho, ux, uy, uz, F[0], F[1], F[2], delta);
@@ -200,11 +200,10 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
   const std::size_t N = g.cells();
   const int nx = g.nx, rows = g.ny * g.nz;
   const std::size_t nLoad = 6 * (in.particles->size() + 1);
-  const int nThreads = omp_get_max_threads();
-  loads.resize(nThreads);
+  loads.resize(omp_get_max_threads());
   Real maxU2 = 0;
   std::size_t nonFinite = 0;
-#pragma omp parallel reduction(max : maxU2) reduction(+ : nonFinite)
+#pragma omp parallel reduction(max : maxU2) reduction(+ : nonFinite) if (N >= kParallelMinCells)
   {
     std::vector<Real>& load = loads[omp_get_thread_num()];
     load.assign(nLoad, 0.0);
@@ -250,20 +249,19 @@ void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>
   rho.resize(N);
   u.resize(3 * N);
   const Real* F = in.params->bodyForce;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N >= kParallelMinCells)
   for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)
       for (int x = 0; x < g.nx; ++x) {
         const std::size_t n = g.index(x, y, z);
         Pops f;
         gatherCell(in, x, y, z, f);
-        Real r, jx, jy, jz, scale;
+        Real r, jx, jy, jz;
         moments(f, r, jx, jy, jz);
-        const Real fluid = 1 - (in.psm->nOverlap[n] ? cellWeight(*in.psm, N, n, scale) : 0);
         rho[n] = r;
-        u[n] = (jx + 0.5 * fluid * F[0]) / r;
-        u[N + n] = (jy + 0.5 * fluid * F[1]) / r;
-        u[2 * N + n] = (jz + 0.5 * fluid * F[2]) / r;
+        u[n] = (jx + 0.5 * F[0]) / r;
+        u[N + n] = (jy + 0.5 * F[1]) / r;
+        u[2 * N + n] = (jz + 0.5 * F[2]) / r;
       }
 }
 

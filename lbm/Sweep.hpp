@@ -18,6 +18,10 @@
 
 namespace lbm::detail {
 
+//! Grids smaller than this run the sweep on one thread: thread start-up and barriers cost more than
+//! the work, and much more when the cores are shared.
+inline constexpr std::size_t kParallelMinCells = 32768;
+
 //! Read-only inputs of one sweep.
 struct SweepInput {
   const Grid* grid = nullptr;
@@ -41,7 +45,7 @@ struct SweepResult {
 //! each buffer is zeroed here, the caller sums them.
 SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& loads);
 
-//! Density and force-corrected velocity u = (j + (1 - B) F / 2) / rho of every cell at the time level
+//! Density and force-corrected velocity u = (j + F / 2) / rho of every cell at the time level
 //! the next step() starts from (stream of the current src, without collision). u is SoA (3 N).
 void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>& u);
 

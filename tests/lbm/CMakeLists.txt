@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: MIT
-# lbm tests. "unit;lbm": fast, also run under ASan+UBSan. "lbm;physics": heavier validations (Release only).
+# lbm tests. "unit;lbm": fast (< ~2 s in Release), also run under ASan+UBSan.
+# "lbm;physics": validations with steady states and convergence studies (Release only, ~1 min).
 fluidise_add_gtest(lbm_unit_tests
-  SOURCES PoiseuilleTest.cpp
+  SOURCES ConservationTest.cpp DescriptorTest.cpp ForceTorqueTest.cpp GuardsTest.cpp PsmTest.cpp
+          SolidFractionTest.cpp UnitsTest.cpp
   LIBS lbm
   LABELS "unit;lbm")
+fluidise_add_gtest(lbm_physics_tests
+  SOURCES PoiseuilleTest.cpp PressureFaceTest.cpp PsmPlugTest.cpp
+  LIBS lbm
+  LABELS "lbm;physics")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "yade_engine/Coupler.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -56,6 +57,7 @@ struct Coupler::Impl {
     std::vector<double> lpos, lvel, lang, lrad; // lattice-unit copies of the particle arrays
     std::vector<double> forces, torques;        // SI
     bool warnedSmall = false;
+    CouplerTimings timings;
 
     static lbm::SolverParams solverParams(const CouplerParams& p, const lbm::Units& u) {
         lbm::SolverParams s;
@@ -167,10 +169,17 @@ std::array<int, 3> Coupler::gridSize() const {
 void Coupler::step(std::size_t n, const double* position, const double* velocity, const double* angularVelocity,
                    const double* radius, int lbmSteps) {
     if (lbmSteps < 1) throw std::invalid_argument("Coupler::step: lbm_steps must be >= 1");
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double>(b - a).count();
+    };
     Impl& d = *impl_;
+    const auto t0 = Clock::now();
     d.toLattice(n, position, velocity, angularVelocity, radius);
     d.solver.setParticles(n, d.lpos.data(), d.lvel.data(), d.p.torque ? d.lang.data() : nullptr, d.lrad.data());
+    const auto t1 = Clock::now();
     d.solver.run(lbmSteps);
+    const auto t2 = Clock::now();
 
     const auto& fl = d.solver.particleForces();
     const auto& tl = d.solver.particleTorques();
@@ -184,7 +193,14 @@ void Coupler::step(std::size_t n, const double* position, const double* velocity
             if (d.p.torque) d.torques[3 * k + a] = d.units.torqueToSI(tl[3 * k + a]);
         }
     }
+    d.timings.mapping += seconds(t0, t1);
+    d.timings.lbm += seconds(t1, t2);
+    d.timings.conversion += seconds(t2, Clock::now());
+    ++d.timings.calls;
 }
+
+const CouplerTimings& Coupler::timings() const { return impl_->timings; }
+void Coupler::resetTimings() { impl_->timings = CouplerTimings{}; }
 
 const std::vector<double>& Coupler::forces() const { return impl_->forces; }
 const std::vector<double>& Coupler::torques() const { return impl_->torques; }

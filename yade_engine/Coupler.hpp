@@ -43,6 +43,14 @@ struct CouplerParams {
     bool torque = true;                    //!< compute hydrodynamic torques
 };
 
+//! Wall time spent inside Coupler::step, accumulated over calls [s].
+struct CouplerTimings {
+    double mapping = 0;    //!< SI -> lattice conversion and sphere -> PSM slot mapping
+    double lbm = 0;        //!< collide + stream + boundaries + per-particle force/torque sums
+    double conversion = 0; //!< forces and torques to SI, buoyancy
+    std::int64_t calls = 0;
+};
+
 //! Owns the lattice solver; one call to step() is one LBM step (or several).
 class Coupler {
 public:
@@ -68,6 +76,9 @@ public:
     double maxMach() const;                     //!< u_max / c_s on the lattice after the last step
     double time() const;                        //!< simulated fluid time [s]
     std::int64_t lbmStep() const;               //!< LBM steps done
+
+    const CouplerTimings& timings() const; //!< accumulated since construction or resetTimings()
+    void resetTimings();
 
     //! Horizontal-slice profile: mean excess pressure over each slice's fluid, superficial velocity u_z.
     snapshot::Fluid fluidProfile() const;

@@ -137,6 +137,17 @@ PYBIND11_MODULE(_fluidise, m) {
         .def("torques", [](const Coupler& c) { return asRows(c.torques()); })
         .def("set_pressures", &Coupler::setPressures, py::arg("inlet"), py::arg("outlet"))
         .def("max_mach", &Coupler::maxMach)
+        .def("timings",
+             [](const Coupler& c) {
+                 const CouplerTimings& t = c.timings();
+                 py::dict d;
+                 d["mapping"] = t.mapping;
+                 d["lbm"] = t.lbm;
+                 d["conversion"] = t.conversion;
+                 d["calls"] = t.calls;
+                 return d;
+             })
+        .def("reset_timings", &Coupler::resetTimings)
         .def_property_readonly("time", &Coupler::time)
         .def_property_readonly("lbm_step", &Coupler::lbmStep)
         .def("fluid_profile",

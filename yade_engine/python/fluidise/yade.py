@@ -20,6 +20,7 @@ The engine owns the permanent force and torque of the bodies it couples. Fixed b
 """
 import builtins
 import itertools
+import time
 
 import numpy as np
 
@@ -80,6 +81,7 @@ class PsmEngine:
         self.n_sub = None
         self.progress = progress
         self.name = "_fluidise_engine_%d" % next(_counter)
+        self.timings = dict(gather=0.0, coupler=0.0, scatter=0.0, exchanges=0)  # wall seconds
 
     # -- geometry ------------------------------------------------------------------------------
     def box(self):
@@ -112,9 +114,18 @@ class PsmEngine:
 
     def exchange(self, lbm_steps=1):
         """One coupled cycle: gather, advance the fluid ``lbm_steps`` LBM steps, scatter the loads."""
+        t0 = time.perf_counter()
         pos, vel, ang = self.gather()
+        t1 = time.perf_counter()
         self.coupler.step(pos, vel, ang, self.radius, lbm_steps)
+        t2 = time.perf_counter()
         self.scatter(self.coupler.forces(), self.coupler.torques() if self.torque else None)
+        t3 = time.perf_counter()
+        tm = self.timings
+        tm["gather"] += t1 - t0
+        tm["coupler"] += t2 - t1
+        tm["scatter"] += t3 - t2
+        tm["exchanges"] += 1
         if self.progress is not None:
             self.progress.update(self.O.iter, self.O.time, extra="Ma=%.3g" % self.coupler.max_mach())
 

@@ -38,7 +38,8 @@ Conventions of the conversion (DESIGN.md "Snapshot format"):
 
 namespace importer {
 
-//! A problem in an input file; the message reads "FILE:LINE: what is wrong".
+//! A problem in an input file ("FILE:LINE: what is wrong"; LINE 0 when the file cannot be opened)
+//! or in the options ("liggghts import: what is wrong").
 class ImportError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

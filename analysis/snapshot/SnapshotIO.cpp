@@ -273,7 +273,13 @@ void writeSnapshot(const std::string& path, const Snapshot& snap) {
     const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(getpid()));
     TempFile guard(tmp);
     {
-        Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+        // File format of HDF5 1.8 (readable by HDF5 >= 1.8): its superblock and object headers
+        // carry checksums, so a corrupted file is refused by HDF5 before it decodes the damaged
+        // header (HDF5 1.10.8 crashes decoding some corrupted v1 attribute messages).
+        Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+        if (!fapl.valid() || H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) < 0)
+            fail(path, "/", "cannot set up HDF5 file access");
+        Handle f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
         if (!f.valid()) fail(path, "/", "cannot create the temporary file " + tmp);
         writeAll(path, f.get(), snap);
         if (H5Fflush(f.get(), H5F_SCOPE_GLOBAL) < 0 || f.close() < 0) fail(path, "/", "cannot flush/close " + tmp);

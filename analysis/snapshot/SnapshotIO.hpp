@@ -31,7 +31,8 @@ inline constexpr double kUnitNormalTolerance = 1e-6;
 Snapshot readSnapshot(const std::string& path);
 
 //! Validates then writes atomically: to "PATH.tmp.<pid>" in the same folder, fsync, then rename
-//! over PATH; the temporary is removed on any failure (PATH is then untouched). Doubles are stored
+//! over PATH; the temporary is removed on any failure (PATH is then untouched). The file format
+//! is HDF5 1.8's (checksummed superblock and object headers; readable by HDF5 >= 1.8). Doubles are stored
 //! as native double, ids as int64, periodic as int, strings as fixed-length NUL-terminated UTF-8
 //! (read: fixed or variable length); empty contact
 //! lists as (0) and (0,3) datasets.

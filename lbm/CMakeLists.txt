@@ -17,3 +17,5 @@ target_link_libraries(lbm PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fluidise_optio
 
 # lbm_vtk: optional legacy-VTK (ImageData) writer of the solver's fields for ParaView; no extra dependency.
 add_subdirectory(vtk)
+# lbm_cases: reference flows with known answers (tests, validation runner, benchmark).
+add_subdirectory(cases)

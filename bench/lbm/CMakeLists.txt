@@ -1,1 +1,10 @@
 # SPDX-License-Identifier: MIT
+# lbm-bench: MLUPS of the fluid and PSM sweeps against an in-run triad roofline (prints a machine-readable
+# last line). lbm-validate: one validation case per call, CSV line out (driven by scripts/lbm_validation.py).
+add_executable(lbm-bench LbmBench.cpp Triad.cpp)
+target_link_libraries(lbm-bench PRIVATE lbm fluidise_warnings)
+set_target_properties(lbm-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(lbm-validate LbmValidate.cpp)
+target_link_libraries(lbm-validate PRIVATE lbm_cases fluidise_warnings)
+set_target_properties(lbm-validate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+/*! \file ValidationCases.hpp
+    \brief Reference flows with analytical or published answers, shared by the physics tests, the
+    validation runner (lbm-validate) and the benchmark: plane Poiseuille and the drag on a simple cubic
+    array of spheres (Zick & Homsy 1982). Each returns its error next to its wall-clock time. */
+#pragma once
+
+#include "lbm/Collision.hpp"
+#include "lbm/Psm.hpp"
+
+namespace lbm::cases {
+
+//! Outcome of one run.
+struct CaseResult {
+  Real error = 0;      //!< Poiseuille: relative L2 error of u_z(x); Zick-Homsy: K / K_ref - 1
+  Real value = 0;      //!< Poiseuille: max u_z; Zick-Homsy: K = g L^3 / (6 pi mu a U)
+  Real reference = 0;  //!< Poiseuille: analytical max u_z; Zick-Homsy: K_ref
+  Real secondary = 0;  //!< Zick-Homsy: K from the sphere force, F_s / ((1 - c) 6 pi mu a U)
+  int steps = 0;       //!< steps to the steady state
+  int cells = 0;       //!< W (Poiseuille) or L (Zick-Homsy) in cells
+  Real diameter = 0;   //!< Zick-Homsy: sphere diameter in cells
+  double seconds = 0;  //!< wall-clock time of the run (set-up included)
+};
+
+//! Plane Poiseuille between walls at x = 0 and x = W (W cells), periodic y (1 cell), along z either a
+//! Guo body force (1 cell, periodic) or pressure faces (4 cells). Diffusive scaling u_max = 0.08 / W.
+//! Runs until the velocity changes by less than 1e-11 of its maximum over 200 steps.
+CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureDriven);
+
+//! Zick & Homsy (1982) K for solid fraction c (0.027, 0.064, 0.125, 0.216, 0.343, 0.45 or 0.5236);
+//! throws std::invalid_argument for other values.
+Real zickHomsyReference(Real c);
+
+//! Simple cubic array: one fixed sphere in a periodic cube of L = round(d / (2 (3c / 4 pi)^(1/3))) cells,
+//! radius a = L (3c / 4 pi)^(1/3) (so c is exact), driven by a Guo body force g along z with U ~ 1e-3.
+//! K = g L^3 / (6 pi rho nu a U), U the superficial velocity (DESIGN.md, Zick & Homsy notes).
+//! Steady when U changes by less than tol (relative) over 100 steps.
+CaseResult zickHomsy(Real c, Real diameterCells, CollisionModel model, Real tau,
+                     SolidOperator op = SolidOperator::NobleTorczynski, Real tol = 1e-6, int maxSteps = 200000);
+
+} // namespace lbm::cases

@@ -29,12 +29,13 @@ struct FaceBoundary {
   Real velocity[3] = {0, 0, 0};     //!< Wall / Velocity: velocity of the face (lattice units)
 };
 
-//! Precedence where a population leaves through an edge shared by two boundary faces: a wall wins
-//! over a velocity face, which wins over a pressure face.
+//! Precedence where a population enters through an edge shared by two boundary faces: a velocity face
+//! wins over a wall (so that every inlet cell injects rho u_w, and the inflow is u_w times the face area),
+//! which wins over a pressure face.
 inline int boundaryPrecedence(BoundaryKind k) {
   switch (k) {
-  case BoundaryKind::Wall: return 3;
-  case BoundaryKind::Velocity: return 2;
+  case BoundaryKind::Velocity: return 3;
+  case BoundaryKind::Wall: return 2;
   case BoundaryKind::Pressure: return 1;
   default: return 0;
   }

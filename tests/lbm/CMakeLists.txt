@@ -7,6 +7,6 @@ fluidise_add_gtest(lbm_unit_tests
   LIBS lbm
   LABELS "unit;lbm")
 fluidise_add_gtest(lbm_physics_tests
-  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp PressureFaceTest.cpp PsmPlugTest.cpp ZickHomsyTest.cpp
+  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp OpenBoundaryTest.cpp PsmPlugTest.cpp ZickHomsyTest.cpp
   LIBS lbm lbm_cases
   LABELS "lbm;physics")

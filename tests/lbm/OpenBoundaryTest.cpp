@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Pressure faces (non-equilibrium extrapolation) in a closed duct: filling at rest, staged gradients,
-// slice profiles of the seepage column.
+// Open faces in a duct with walls on x and y: pressure faces (non-equilibrium extrapolation) filling at
+// rest, staged gradients and slice profiles of the seepage column; a velocity inlet.
 #include <gtest/gtest.h>
 
 #include "TestUtil.hpp"
@@ -49,6 +49,36 @@ TEST(PressureFace, StagedPressureGradientAndSliceProfiles) {
     }
     EXPECT_GT(prof.superficialVelocity[0], 0);
   }
+}
+
+TEST(PressureFace, VelocityInletFixesTheDischarge) {
+  // Velocity inlet u = (0, 0, U) on z = 0, pressure outlet rho = 1 on z = nz, walls on x and y. Ladd's
+  // half-way condition injects rho_c U per inlet cell (Velocity wins over Wall at the edges), so at
+  // steady state the mass flux sum rho u_z of every slice equals U sum rho over the inlet layer.
+  // Tolerance 1e-6 relative (steady-state residual).
+  SolverParams p;
+  p.nx = p.ny = 6;
+  p.nz = 12;
+  for (int f = 0; f < 4; ++f) p.faces[f].kind = BoundaryKind::Wall;
+  p.face(Face::ZMin).kind = BoundaryKind::Velocity;
+  p.face(Face::ZMin).velocity[2] = 0.01;
+  p.face(Face::ZMax).kind = BoundaryKind::Pressure;
+  LbmSolver s(p);
+  test::runToSteadyState(s, 200, 40000, 1e-10);
+  const Grid& g = s.grid();
+  const std::vector<Real>& rho = s.density();
+  const std::vector<Real>& u = s.velocity();
+  auto sliceSum = [&](int k, bool flux) {
+    Real sum = 0;
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t n = g.index(x, y, k);
+        sum += flux ? rho[n] * u[2 * g.cells() + n] : rho[n];
+      }
+    return sum;
+  };
+  const Real injected = 0.01 * sliceSum(0, false);
+  for (int k = 0; k < p.nz; ++k) EXPECT_NEAR(sliceSum(k, true) / injected, 1.0, 1e-6) << k;
 }
 
 } // namespace

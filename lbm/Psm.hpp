@@ -51,12 +51,15 @@ inline void solidOperator(SolidOperator op, const Pops& f, const Pops& feqU, Rea
   equilibria(rho, vx, vy, vz, feqV);
   switch (op) {
   case SolidOperator::NobleTorczynski:
+#pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) omegaS[i] = f[opp(i)] - f[i] + feqV[i] - feqU[opp(i)];
     break;
   case SolidOperator::Superposition:
+#pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) omegaS[i] = feqV[i] - f[i] + (1 - omegaPlus) * (f[i] - feqU[i]);
     break;
-  case SolidOperator::SolidEquilibrium:
+  default: // SolidOperator::SolidEquilibrium
+#pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) omegaS[i] = f[opp(i)] - feqV[opp(i)] + feqV[i] - f[i];
     break;
   }

@@ -117,10 +117,12 @@ inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f
   res.maxU2 = std::max(res.maxU2, ux * ux + uy * uy + uz * uz);
   collisionIncrement(in.rel, f, rho, ux, uy, uz, F[0], F[1], F[2], delta);
   if (nOver == 0) {
+#pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) out[i * stride] = f[i] + delta[i];
     return;
   }
   Pops acc, feqU, omS;
+#pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) acc[i] = f[i] + fluid * delta[i];
   equilibria(rho, ux, uy, uz, feqU);
   const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
@@ -140,6 +142,7 @@ inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f
     }
     solidOperator(prm.solidOperator, f, feqU, rho, v[0], v[1], v[2], in.rel.omegaPlus, omS);
     Real mx = 0, my = 0, mz = 0; // sum_i Omega^s_i c_i
+#pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) {
       acc[i] += Bk * omS[i];
       mx += omS[i] * c[i][0];
@@ -158,6 +161,7 @@ inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f
       L[5] += r[0] * Fy - r[1] * Fx;
     }
   }
+#pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) out[i * stride] = acc[i];
 }
 
@@ -244,6 +248,193 @@ inline void fluidRow(const Relaxation& rel, const Real* F, const Real* const* ro
   res.nonFinite += bad;
 }
 
+//! Row scratch of psmRow(): per cell of the row the fluid moments and, per slot k, the weight, the
+//! particle surface velocity, the lever arm and the momentum exchange (25 nx values).
+struct PsmRowScratch {
+  AlignedVector<Real> data;
+  int nx = 0;
+  void resize(int n) {
+    nx = n;
+    data.assign(std::size_t(25) * n, 0.0);
+  }
+  Real* at(int field) { return data.data() + std::size_t(field) * nx; }
+  // fields: 0 rho, 1-3 u, 4 fluid fraction 1 - B; slot k: 5 + 10 k + {0 B, 1-3 v_p, 4-6 r, 7-9 momentum}
+};
+
+//! PSM update of the cells x0 <= x < x1 of an interior row that holds PSM cells, vectorised over x like
+//! fluidRow(): every cell is computed as f + (1 - B) Delta + sum_k B_k Omega^s_k, with B = 0 and no slots in
+//! its fluid cells (identical to the plain collision). Scalar pre-pass: slot weights and surface
+//! velocities; scalar post-pass: forces and torques of the particles.
+inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc, Real* __restrict buf,
+                   PsmRowScratch& sc, int x0, int x1, Real* load, SweepResult& res) {
+  using d3q19::w;
+  const Grid& g = *in.grid;
+  const std::size_t N = g.cells(), base = g.rowIndex(y, z), np = in.particles->size();
+  const PsmSlots& psm = *in.psm;
+  const ParticleSet& ps = *in.particles;
+  const SolverParams& prm = *in.params;
+  const int nx = g.nx;
+  Real* __restrict rho = sc.at(0);
+  Real* __restrict ux = sc.at(1);
+  Real* __restrict uy = sc.at(2);
+  Real* __restrict uz = sc.at(3);
+  Real* __restrict fl = sc.at(4);
+  Real* __restrict B[kMaxOverlap];
+  Real* __restrict V[kMaxOverlap][3];
+  Real* __restrict R[kMaxOverlap][3];
+  Real* __restrict M[kMaxOverlap][3];
+  for (int k = 0; k < kMaxOverlap; ++k) {
+    B[k] = sc.at(5 + 10 * k);
+    for (int a = 0; a < 3; ++a) {
+      V[k][a] = sc.at(6 + 10 * k + a);
+      R[k][a] = sc.at(9 + 10 * k + a);
+      M[k][a] = sc.at(12 + 10 * k + a);
+    }
+  }
+  // Pre-pass: slot weights (renormalised), surface velocity v_p = V + W x r at the cell centre.
+  for (int x = x0; x < x1; ++x) {
+    const std::size_t n = base + x;
+    const int nOver = psm.nOverlap[n];
+    Real scale = 1;
+    const Real Bsum = nOver ? cellWeight(psm, N, n, scale) : 0;
+    fl[x] = 1 - Bsum;
+    const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
+    for (int k = 0; k < kMaxOverlap; ++k) {
+      Real v[3] = {0, 0, 0}, r[3] = {0, 0, 0}, b = 0;
+      if (k < nOver) {
+        b = psm.B[k * N + n] * scale;
+        const std::int32_t pid = psm.pid[k * N + n];
+        if (pid >= 0) {
+          leverArm(in, xc, &ps.pos[3 * pid], r);
+          const Real* Vp = &ps.vel[3 * pid];
+          const Real* W = &ps.angVel[3 * pid];
+          v[0] = Vp[0] + W[1] * r[2] - W[2] * r[1];
+          v[1] = Vp[1] + W[2] * r[0] - W[0] * r[2];
+          v[2] = Vp[2] + W[0] * r[1] - W[1] * r[0];
+        }
+      }
+      B[k][x] = b;
+      for (int a = 0; a < 3; ++a) {
+        V[k][a][x] = v[a];
+        R[k][a][x] = r[a];
+        M[k][a][x] = 0;
+      }
+    }
+  }
+  // Moments.
+  const Real Fx = prm.bodyForce[0], Fy = prm.bodyForce[1], Fz = prm.bodyForce[2];
+  for (int x = x0; x < x1; ++x) {
+    rho[x] = rowSrc[0][x];
+    ux[x] = uy[x] = uz[x] = 0;
+  }
+  for (int i = 1; i < Q; ++i) {
+    const Real* __restrict si = rowSrc[i];
+    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2];
+    for (int x = x0; x < x1; ++x) {
+      const Real v = si[x];
+      rho[x] += v;
+      ux[x] += cx * v;
+      uy[x] += cy * v;
+      uz[x] += cz * v;
+    }
+  }
+  const Real wp = in.rel.omegaPlus, wm = in.rel.omegaMinus, kp = 1 - 0.5 * wp, km = 1 - 0.5 * wm;
+  const SolidOperator op = prm.solidOperator;
+  Real maxU2 = res.maxU2;
+  std::size_t bad = 0;
+  {
+    const Real* __restrict s0 = rowSrc[0];
+    for (int x = x0; x < x1; ++x) { // Guo velocity and the rest population
+      const Real inv = 1 / rho[x];
+      const Real vx = (ux[x] + 0.5 * Fx) * inv, vy = (uy[x] + 0.5 * Fy) * inv, vz = (uz[x] + 0.5 * Fz) * inv;
+      ux[x] = vx;
+      uy[x] = vy;
+      uz[x] = vz;
+      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
+      const Real f0 = s0[x], feq0 = w[0] * rho[x] * (1 - 1.5 * uu);
+      Real acc = f0 + fl[x] * (-wp * (f0 - feq0) + kp * w[0] * (-3 * uF));
+      for (int k = 0; k < kMaxOverlap; ++k) {
+        const Real pv = V[k][0][x] * V[k][0][x] + V[k][1][x] * V[k][1][x] + V[k][2][x] * V[k][2][x];
+        const Real feqV0 = w[0] * rho[x] * (1 - 1.5 * pv);
+        const Real om = op == SolidOperator::NobleTorczynski ? feqV0 - feq0
+                        : op == SolidOperator::Superposition ? feqV0 - f0 + (1 - wp) * (f0 - feq0)
+                                                             : 0.0;
+        acc += B[k][x] * om;
+      }
+      buf[x] = acc;
+      maxU2 = std::max(maxU2, uu);
+      bad += (rho[x] - rho[x] == 0) ? 0 : 1;
+    }
+  }
+  for (int i = 1; i < Q; i += 2) { // pairs (i, i + 1 = opp(i))
+    const Real* __restrict sa = rowSrc[i];
+    const Real* __restrict sb = rowSrc[i + 1];
+    Real* __restrict ba = buf + std::size_t(i) * nx;
+    Real* __restrict bb = buf + std::size_t(i + 1) * nx;
+    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2], wi = w[i];
+    const Real cF = cx * Fx + cy * Fy + cz * Fz;
+#pragma omp simd
+    for (int x = x0; x < x1; ++x) {
+      const Real r = rho[x], vx = ux[x], vy = uy[x], vz = uz[x];
+      const Real cu = cx * vx + cy * vy + cz * vz;
+      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
+      const Real eqE = wi * r * (1 + 4.5 * cu * cu - 1.5 * uu), eqO = wi * r * 3 * cu;
+      const Real feqA = eqE + eqO, feqB = eqE - eqO;
+      const Real fa = sa[x], fb = sb[x];
+      const Real dPlus = -wp * (0.5 * (fa + fb) - eqE) + kp * wi * (9 * cu * cF - 3 * uF);
+      const Real dMinus = -wm * (0.5 * (fa - fb) - eqO) + km * wi * 3 * cF;
+      Real accA = fa + fl[x] * (dPlus + dMinus), accB = fb + fl[x] * (dPlus - dMinus);
+      for (int k = 0; k < kMaxOverlap; ++k) {
+        const Real px = V[k][0][x], py = V[k][1][x], pz = V[k][2][x];
+        const Real cv = cx * px + cy * py + cz * pz, vv = px * px + py * py + pz * pz;
+        const Real vE = wi * r * (1 + 4.5 * cv * cv - 1.5 * vv), vO = wi * r * 3 * cv;
+        const Real feqVA = vE + vO, feqVB = vE - vO;
+        Real omA, omB; // Omega^s of directions i and opp(i) (Psm.hpp)
+        if (op == SolidOperator::NobleTorczynski) {
+          omA = fb - fa + feqVA - feqB;
+          omB = fa - fb + feqVB - feqA;
+        } else if (op == SolidOperator::Superposition) {
+          omA = feqVA - fa + (1 - wp) * (fa - feqA);
+          omB = feqVB - fb + (1 - wp) * (fb - feqB);
+        } else {
+          omA = fb - feqVB + feqVA - fa;
+          omB = fa - feqVA + feqVB - fb;
+        }
+        const Real b = B[k][x];
+        accA += b * omA;
+        accB += b * omB;
+        const Real m = b * (omA - omB); // momentum given to the fluid along c_i
+        M[k][0][x] += m * cx;
+        M[k][1][x] += m * cy;
+        M[k][2][x] += m * cz;
+      }
+      ba[x] = accA;
+      bb[x] = accB;
+    }
+  }
+  // Post-pass: force F = -sum B Omega^s c on each slot's particle, torque r x F.
+  for (int x = x0; x < x1; ++x) {
+    const std::size_t n = base + x;
+    const int nOver = psm.nOverlap[n];
+    for (int k = 0; k < nOver && k < kMaxOverlap; ++k) {
+      const std::int32_t pid = psm.pid[k * N + n];
+      const Real Fpx = -M[k][0][x], Fpy = -M[k][1][x], Fpz = -M[k][2][x];
+      Real* L = load + 6 * (pid >= 0 ? std::size_t(pid) : np);
+      L[0] += Fpx;
+      L[1] += Fpy;
+      L[2] += Fpz;
+      if (prm.computeTorque && pid >= 0) {
+        const Real rx = R[k][0][x], ry = R[k][1][x], rz = R[k][2][x];
+        L[3] += ry * Fpz - rz * Fpy;
+        L[4] += rz * Fpx - rx * Fpz;
+        L[5] += rx * Fpy - ry * Fpx;
+      }
+    }
+  }
+  res.maxU2 = maxU2;
+  res.nonFinite += bad;
+}
+
 //! Wrapped neighbour coordinate along an axis, or -1 if it lies outside a non-periodic face.
 inline int neighbour(int s, int n, bool periodic) {
   if (s >= 0 && s < n) return s;
@@ -266,6 +457,8 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
     std::vector<Real>& load = loads[omp_get_thread_num()];
     load.assign(nLoad, 0.0);
     AlignedVector<Real> buf(std::size_t(Q) * nx), scratch(4 * std::size_t(nx));
+    PsmRowScratch psmScratch;
+    psmScratch.resize(nx);
     SweepResult res;
     const Real* rowSrc[Q];
 #pragma omp for schedule(static)
@@ -281,15 +474,14 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
       const std::size_t base = g.rowIndex(y, z);
       const std::uint8_t* over = in.psm->nOverlap.data() + base;
       if (interior) {
-        fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), scratch.data(), nx, 1, nx - 1, res);
+        bool anySolid = false;
+        for (int x = 1; x < nx - 1 && !anySolid; ++x) anySolid = over[x] != 0;
+        if (anySolid)
+          psmRow(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
+        else
+          fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), scratch.data(), nx, 1, nx - 1, res);
         updateCell(in, 0, y, z, buf.data(), nx, load.data(), res);
         updateCell(in, nx - 1, y, z, buf.data() + nx - 1, nx, load.data(), res);
-        for (int x = 1; x < nx - 1; ++x)
-          if (over[x]) { // PSM cell in an interior row: plain pull, then the PSM collision
-            Pops f;
-            for (int i = 0; i < Q; ++i) f[i] = rowSrc[i][x];
-            collideCell(in, x, y, z, f, buf.data() + x, nx, load.data(), res);
-          }
       } else {
         for (int x = 0; x < nx; ++x) updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
       }

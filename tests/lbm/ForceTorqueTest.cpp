@@ -57,6 +57,26 @@ TEST(ForceTorque, SpinningSphereInStillFluidFeelsResistingTorque) {
   }
 }
 
+TEST(ForceTorque, PeriodicShiftInvarianceAcrossKernelPaths) {
+  // A moving, spinning sphere straddling the periodic x face (its cells at x = 0 and nx - 1 take the
+  // scalar boundary-aware path) against the same sphere shifted by whole cells to the box interior (the
+  // vectorised PSM row path). Reference: translation invariance; tolerance 1e-12 relative (round-off
+  // of the two code paths' different operation order).
+  const Real vel[3] = {0.01, -0.003, 0.002}, w[3] = {0.001, 0.002, -0.003}, r[1] = {3.6};
+  Vec3 F[2], T[2];
+  for (int c = 0; c < 2; ++c) {
+    LbmSolver s(periodicBox(16));
+    s.initialiseEquilibrium(1.0, Vec3(0.01, 0.0, 0.005));
+    const Real pos[3] = {c == 0 ? 0.4 : 8.4, 7.7, 8.2};
+    s.setParticles(1, pos, vel, w, r);
+    s.run(15);
+    F[c] = Vec3(s.particleForces()[0], s.particleForces()[1], s.particleForces()[2]);
+    T[c] = Vec3(s.particleTorques()[0], s.particleTorques()[1], s.particleTorques()[2]);
+  }
+  EXPECT_LT((F[0] - F[1]).norm(), 1e-12 * F[1].norm());
+  EXPECT_LT((T[0] - T[1]).norm(), 1e-12 * T[1].norm());
+}
+
 TEST(ForceTorque, TorqueSwitchSkipsOnlyTheTorque) {
   SolverParams p = periodicBox(12);
   p.computeTorque = false;

@@ -41,17 +41,29 @@ void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, 
   vol.assign(std::size_t(len[0]) * len[1] * len[2], 0.0);
   col.resize(spanZ + 1);
   diff.resize(spanZ + 2);
-  const Real h = 1.0 / s, area = h * h, r2 = r * r;
+  const Real r2 = r * r;
   const Real zMin = periodic[2] ? -1e300 : 0.0, zMax = periodic[2] ? 1e300 : Real(grid.nz);
+  const int sInner = std::max(2, s / 3);
 
   for (int gy = lo[1]; gy <= hi[1]; ++gy)
     for (int gx = lo[0]; gx <= hi[0]; ++gx) {
+      // Nearest and farthest distance in (x, y) from the centre to the column footprint.
+      const Real ex = std::max({Real(gx) - centre[0], centre[0] - Real(gx + 1), Real(0)});
+      const Real ey = std::max({Real(gy) - centre[1], centre[1] - Real(gy + 1), Real(0)});
+      if (ex * ex + ey * ey >= r2) continue; // column misses the sphere
+      const Real fx = std::max(std::abs(gx - centre[0]), std::abs(gx + 1 - centre[0]));
+      const Real fy = std::max(std::abs(gy - centre[1]), std::abs(gy + 1 - centre[1]));
+      // Columns at least one cell inside the silhouette have a smooth chord: a coarser rule (s/3 per
+      // side) suffices there (worst sphere-volume error 4.5e-4 at s = 12, SolidFractionTest).
+      const bool inner = std::sqrt(fx * fx + fy * fy) <= r - 1;
+      const int sc = inner ? sInner : s;
+      const Real h = 1.0 / sc, area = h * h;
       std::fill(col.begin(), col.end(), 0.0);
       std::fill(diff.begin(), diff.end(), 0.0);
       bool any = false;
-      for (int b = 0; b < s; ++b) {
+      for (int b = 0; b < sc; ++b) {
         const Real dy = gy + (b + 0.5) * h - centre[1];
-        for (int a = 0; a < s; ++a) {
+        for (int a = 0; a < sc; ++a) {
           const Real dx = gx + (a + 0.5) * h - centre[0];
           const Real q = r2 - dx * dx - dy * dy;
           if (q <= 0) continue;

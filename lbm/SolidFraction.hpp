@@ -26,7 +26,9 @@ struct CellFraction {
 //! [z_c - h, z_c + h], h = sqrt(r^2 - dx^2 - dy^2), is split exactly among the cells it crosses, so the
 //! fraction is exact along z and a midpoint rule of spacing 1/s in x and y (a column variant of the
 //! super-sampling of walberla's OverlapFraction). Periodic axes wrap (2 r must not exceed the box);
-//! on non-periodic axes the part of the sphere outside the box is dropped. Results are appended to out.
+//! on non-periodic axes the part of the sphere outside the box is dropped. Columns that miss the sphere
+//! are skipped; columns at least one cell inside its silhouette use max(2, s/3) samples per side.
+//! Results are appended to out.
 //! Measured worst relative error of the sum over a sphere against 4/3 pi r^3, r = 2.5 ... 10, random
 //! offsets: 1.03e-3 (s = 8), 4.4e-4 (s = 12, the default), 2.4e-4 (s = 16).
 void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, const Real centre[3], Real r,

@@ -109,7 +109,6 @@ void LbmSolver::step() {
   torques_.assign(3 * np, 0.0);
   fixedForce_.setZero();
   for (const std::vector<Real>& L : threadLoads_) {
-    if (L.size() != 6 * (np + 1)) continue; // thread took no part
     for (std::size_t p = 0; p < np; ++p)
       for (int a = 0; a < 3; ++a) {
         forces_[3 * p + a] += L[6 * p + a];

@@ -450,12 +450,12 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
   const int nx = g.nx, rows = g.ny * g.nz;
   const std::size_t nLoad = 6 * (in.particles->size() + 1);
   loads.resize(omp_get_max_threads());
+  for (std::vector<Real>& L : loads) L.assign(nLoad, 0.0); // also threads that will not run this sweep
   Real maxU2 = 0;
   std::size_t nonFinite = 0;
 #pragma omp parallel reduction(max : maxU2) reduction(+ : nonFinite) if (N >= kParallelMinCells)
   {
     std::vector<Real>& load = loads[omp_get_thread_num()];
-    load.assign(nLoad, 0.0);
     AlignedVector<Real> buf(std::size_t(Q) * nx), scratch(4 * std::size_t(nx));
     PsmRowScratch psmScratch;
     psmScratch.resize(nx);

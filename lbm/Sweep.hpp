@@ -42,7 +42,7 @@ struct SweepResult {
 
 //! One LBM step f* -> f*' over all cells (stream, then collide). loads gets one buffer per thread of
 //! 6 (np + 1) values: force (3) and torque (3) per particle, the last entry for the fixed solids;
-//! each buffer is zeroed here, the caller sums them.
+//! every buffer is zeroed here (also those of threads that do not run), the caller sums them all.
 SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& loads);
 
 //! Density and force-corrected velocity u = (j + F / 2) / rho of every cell at the time level

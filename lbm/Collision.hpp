@@ -37,26 +37,29 @@ struct Relaxation {
 //! S+_i = w_i [9 (c_i.u)(c_i.F) - 3 u.F] and odd part S-_i = 3 w_i c_i.F (Seta 2013, Eq. 24).
 //! u must be the force-corrected velocity (j + F/2)/rho (Guo et al. 2002, Eq. 21). With
 //! omegaPlus == omegaMinus this is exactly BGK with Guo forcing.
-inline void collisionIncrement(const Relaxation& rel, const Pops& f, Real rho, Real ux, Real uy, Real uz,
-                               Real Fx, Real Fy, Real Fz, Pops& delta) {
+//! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension).
+template <class T>
+inline void collisionIncrement(const Relaxation& rel, const std::array<T, d3q19::Q>& f, T rho, T ux, T uy, T uz,
+                               Real Fx, Real Fy, Real Fz, std::array<T, d3q19::Q>& delta) {
   using namespace d3q19;
-  const Real uu = ux * ux + uy * uy + uz * uz;
-  const Real uF = ux * Fx + uy * Fy + uz * Fz;
+  const T uu = ux * ux + uy * uy + uz * uz;
+  const T uF = ux * Fx + uy * Fy + uz * Fz;
   const Real kp = 1 - 0.5 * rel.omegaPlus, km = 1 - 0.5 * rel.omegaMinus;
   {
-    const Real feq0 = w[0] * rho * (1 - 1.5 * uu);
-    delta[0] = -rel.omegaPlus * (f[0] - feq0) + kp * w[0] * (-3 * uF);
+    const T feq0 = w[0] * rho * (1 - 1.5 * uu);
+    delta[0] = -rel.omegaPlus * (f[0] - feq0) + (kp * w[0] * -3) * uF;
   }
 #pragma GCC unroll 9
   for (int i = 1; i < Q; i += 2) {
-    const Real cu = c[i][0] * ux + c[i][1] * uy + c[i][2] * uz;
+    const T cu = Real(c[i][0]) * ux + Real(c[i][1]) * uy + Real(c[i][2]) * uz;
     const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
-    const Real eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
-    const Real eqMinus = w[i] * rho * 3 * cu;
-    const Real fPlus = 0.5 * (f[i] + f[i + 1]), fMinus = 0.5 * (f[i] - f[i + 1]);
-    const Real sPlus = kp * w[i] * (9 * cu * cF - 3 * uF), sMinus = km * w[i] * 3 * cF;
-    const Real dPlus = -rel.omegaPlus * (fPlus - eqPlus) + sPlus;
-    const Real dMinus = -rel.omegaMinus * (fMinus - eqMinus) + sMinus;
+    const T eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
+    const T eqMinus = (w[i] * 3) * rho * cu;
+    const T fPlus = 0.5 * (f[i] + f[i + 1]), fMinus = 0.5 * (f[i] - f[i + 1]);
+    const T sPlus = (kp * w[i]) * (9 * cF * cu - 3 * uF);
+    const Real sMinus = km * w[i] * 3 * cF;
+    const T dPlus = -rel.omegaPlus * (fPlus - eqPlus) + sPlus;
+    const T dMinus = -rel.omegaMinus * (fMinus - eqMinus) + sMinus;
     delta[i] = dPlus + dMinus;
     delta[i + 1] = dPlus - dMinus;
   }

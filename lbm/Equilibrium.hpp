@@ -27,15 +27,17 @@ inline void equilibria(Real rho, Real ux, Real uy, Real uz, Pops& feq) {
 }
 
 //! Density rho = sum_i f_i and momentum j = sum_i f_i c_i (Kruger et al. 2017, Eqs. 3.60-3.61).
-inline void moments(const Pops& f, Real& rho, Real& jx, Real& jy, Real& jz) {
+//! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension).
+template <class T> inline void moments(const std::array<T, d3q19::Q>& f, T& rho, T& jx, T& jy, T& jz) {
   using namespace d3q19;
-  rho = jx = jy = jz = 0;
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) {
+  rho = f[0];
+  jx = jy = jz = f[0] - f[0];
+#pragma GCC unroll 18
+  for (int i = 1; i < Q; ++i) {
     rho += f[i];
-    jx += c[i][0] * f[i];
-    jy += c[i][1] * f[i];
-    jz += c[i][2] * f[i];
+    if (c[i][0]) jx += c[i][0] > 0 ? f[i] : -f[i];
+    if (c[i][1]) jy += c[i][1] > 0 ? f[i] : -f[i];
+    if (c[i][2]) jz += c[i][2] > 0 ? f[i] : -f[i];
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <omp.h>
 
 #include "lbm/Boundary.hpp"
@@ -173,76 +174,55 @@ inline void updateCell(const SweepInput& in, int x, int y, int z, Real* out, std
   collideCell(in, x, y, z, f, out, stride, load, res);
 }
 
-//! Vectorised pure-fluid update of cells x0 <= x < x1 of a row whose neighbours all exist, written as
-//! short loops over x per population (each loop streams one or two contiguous rows and vectorises
-//! trivially; the row is re-read from L1/L2 for the collision). Same arithmetic as collisionIncrement().
-//! scratch holds 4 nx values (rho, ux, uy, uz of the row).
-inline void fluidRow(const Relaxation& rel, const Real* F, const Real* const* rowSrc, Real* __restrict buf,
-                     Real* __restrict scratch, int nx, int x0, int x1, SweepResult& res) {
-  using d3q19::w;
-  Real* __restrict rho = scratch;
-  Real* __restrict ux = scratch + nx;
-  Real* __restrict uy = scratch + 2 * nx;
-  Real* __restrict uz = scratch + 3 * nx;
+//! Four doubles as one SIMD value (GCC/Clang vector extension): the cell formulas of Equilibrium.hpp
+//! and Collision.hpp are templates, so the vector path runs exactly the scalar arithmetic on 4 cells.
+typedef Real Real4 __attribute__((vector_size(4 * sizeof(Real))));
+
+inline Real4 load4(const Real* p) {
+  Real4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store4(Real* p, Real4 v) { std::memcpy(p, &v, sizeof v); }
+
+//! Pure-fluid update of the cells x0 <= x < x1 of a row whose neighbours all exist: four cells per
+//! iteration with all 19 populations in registers, a scalar tail.
+inline void fluidRow(const Relaxation& rel, const Real* F, const Real* const* rowSrc, Real* __restrict buf, int nx,
+                     int x0, int x1, SweepResult& res) {
+  const Real* src[Q];
+  for (int i = 0; i < Q; ++i) src[i] = rowSrc[i];
   const Real Fx = F[0], Fy = F[1], Fz = F[2];
-  const Real wp = rel.omegaPlus, wm = rel.omegaMinus, kp = 1 - 0.5 * wp, km = 1 - 0.5 * wm;
-  {
-    const Real* __restrict s0 = rowSrc[0];
-    for (int x = x0; x < x1; ++x) {
-      rho[x] = s0[x];
-      ux[x] = uy[x] = uz[x] = 0;
-    }
-  }
-  for (int i = 1; i < Q; ++i) { // moments: rho and j = sum_i f_i c_i
-    const Real* __restrict si = rowSrc[i];
-    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2];
-    for (int x = x0; x < x1; ++x) {
-      const Real v = si[x];
-      rho[x] += v;
-      ux[x] += cx * v;
-      uy[x] += cy * v;
-      uz[x] += cz * v;
-    }
-  }
   Real maxU2 = res.maxU2;
   std::size_t bad = 0;
-  {
-    const Real* __restrict s0 = rowSrc[0];
-    Real* __restrict b0 = buf;
-#pragma omp simd reduction(max : maxU2) reduction(+ : bad)
-    for (int x = x0; x < x1; ++x) { // Guo velocity u = (j + F/2) / rho, rest population
-      const Real inv = 1 / rho[x];
-      const Real vx = (ux[x] + 0.5 * Fx) * inv, vy = (uy[x] + 0.5 * Fy) * inv, vz = (uz[x] + 0.5 * Fz) * inv;
-      ux[x] = vx;
-      uy[x] = vy;
-      uz[x] = vz;
-      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
-      const Real feq0 = w[0] * rho[x] * (1 - 1.5 * uu);
-      b0[x] = s0[x] - wp * (s0[x] - feq0) + kp * w[0] * (-3 * uF);
-      maxU2 = std::max(maxU2, uu);
-      bad += (rho[x] - rho[x] == 0) ? 0 : 1;
+  int x = x0;
+  for (; x + 4 <= x1; x += 4) {
+    std::array<Real4, Q> f, delta;
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) f[i] = load4(src[i] + x);
+    Real4 rho, jx, jy, jz;
+    moments(f, rho, jx, jy, jz);
+    const Real4 inv = 1.0 / rho;
+    const Real4 ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    collisionIncrement(rel, f, rho, ux, uy, uz, Fx, Fy, Fz, delta);
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) store4(buf + std::size_t(i) * nx + x, f[i] + delta[i]);
+    const Real4 uu = ux * ux + uy * uy + uz * uz, fin = rho - rho;
+    for (int l = 0; l < 4; ++l) {
+      maxU2 = std::max(maxU2, uu[l]);
+      bad += fin[l] == 0 ? 0 : 1;
     }
   }
-  for (int i = 1; i < Q; i += 2) { // pairs (i, opp(i) = i + 1): TRT even/odd parts
-    const Real* __restrict sa = rowSrc[i];
-    const Real* __restrict sb = rowSrc[i + 1];
-    Real* __restrict ba = buf + std::size_t(i) * nx;
-    Real* __restrict bb = buf + std::size_t(i + 1) * nx;
-    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2], wi = w[i];
-    const Real cF = cx * Fx + cy * Fy + cz * Fz;
-#pragma omp simd
-    for (int x = x0; x < x1; ++x) {
-      const Real vx = ux[x], vy = uy[x], vz = uz[x];
-      const Real cu = cx * vx + cy * vy + cz * vz;
-      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
-      const Real eqPlus = wi * rho[x] * (1 + 4.5 * cu * cu - 1.5 * uu), eqMinus = wi * rho[x] * 3 * cu;
-      const Real fa = sa[x], fb = sb[x];
-      const Real fPlus = 0.5 * (fa + fb), fMinus = 0.5 * (fa - fb);
-      const Real dPlus = -wp * (fPlus - eqPlus) + kp * wi * (9 * cu * cF - 3 * uF);
-      const Real dMinus = -wm * (fMinus - eqMinus) + km * wi * 3 * cF;
-      ba[x] = fa + dPlus + dMinus;
-      bb[x] = fb + dPlus - dMinus;
-    }
+  for (; x < x1; ++x) {
+    Pops f, delta;
+    for (int i = 0; i < Q; ++i) f[i] = src[i][x];
+    Real rho, jx, jy, jz;
+    moments(f, rho, jx, jy, jz);
+    const Real ux = (jx + 0.5 * Fx) / rho, uy = (jy + 0.5 * Fy) / rho, uz = (jz + 0.5 * Fz) / rho;
+    collisionIncrement(rel, f, rho, ux, uy, uz, Fx, Fy, Fz, delta);
+    for (int i = 0; i < Q; ++i) buf[std::size_t(i) * nx + x] = f[i] + delta[i];
+    maxU2 = std::max(maxU2, ux * ux + uy * uy + uz * uz);
+    bad += (rho - rho == 0) ? 0 : 1;
   }
   res.maxU2 = maxU2;
   res.nonFinite += bad;
@@ -456,7 +436,7 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
 #pragma omp parallel reduction(max : maxU2) reduction(+ : nonFinite) if (N >= kParallelMinCells)
   {
     std::vector<Real>& load = loads[omp_get_thread_num()];
-    AlignedVector<Real> buf(std::size_t(Q) * nx), scratch(4 * std::size_t(nx));
+    AlignedVector<Real> buf(std::size_t(Q) * nx);
     PsmRowScratch psmScratch;
     psmScratch.resize(nx);
     SweepResult res;
@@ -479,7 +459,7 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
         if (anySolid)
           psmRow(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
         else
-          fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), scratch.data(), nx, 1, nx - 1, res);
+          fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), nx, 1, nx - 1, res);
         updateCell(in, 0, y, z, buf.data(), nx, load.data(), res);
         updateCell(in, nx - 1, y, z, buf.data() + nx - 1, nx, load.data(), res);
       } else {

@@ -13,15 +13,16 @@ using Pops = std::array<Real, d3q19::Q>; //!< the 19 populations of one cell
 
 //! Equilibrium of direction i: feq_i = w_i rho (1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u)
 //! (Qian, d'Humieres & Lallemand 1992; Kruger et al. 2017, Eq. 3.54 with cs^2 = 1/3).
-inline Real equilibrium(int i, Real rho, Real ux, Real uy, Real uz) {
+//! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension).
+template <class T> inline T equilibrium(int i, T rho, T ux, T uy, T uz) {
   using namespace d3q19;
-  const Real cu = c[i][0] * ux + c[i][1] * uy + c[i][2] * uz;
-  const Real uu = ux * ux + uy * uy + uz * uz;
+  const T cu = Real(c[i][0]) * ux + Real(c[i][1]) * uy + Real(c[i][2]) * uz;
+  const T uu = ux * ux + uy * uy + uz * uz;
   return w[i] * rho * (1 + 3 * cu + 4.5 * cu * cu - 1.5 * uu);
 }
 
 //! All 19 equilibria, see equilibrium().
-inline void equilibria(Real rho, Real ux, Real uy, Real uz, Pops& feq) {
+template <class T> inline void equilibria(T rho, T ux, T uy, T uz, std::array<T, d3q19::Q>& feq) {
 #pragma GCC unroll 19
   for (int i = 0; i < d3q19::Q; ++i) feq[i] = equilibrium(i, rho, ux, uy, uz);
 }

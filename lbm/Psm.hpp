@@ -44,10 +44,12 @@ inline Real psmWeight(PsmWeighting weighting, Real eps, Real tau) {
 
 //! Solid operator Omega^s_i for all i (see SolidOperator). feqU = feq(rho, u) of the fluid,
 //! vx, vy, vz = particle surface velocity at the cell centre, omegaPlus used by Superposition only.
-inline void solidOperator(SolidOperator op, const Pops& f, const Pops& feqU, Real rho, Real vx, Real vy,
-                          Real vz, Real omegaPlus, Pops& omegaS) {
+//! T is Real, or a SIMD vector of Reals (several cells at once).
+template <class T>
+inline void solidOperator(SolidOperator op, const std::array<T, d3q19::Q>& f, const std::array<T, d3q19::Q>& feqU,
+                          T rho, T vx, T vy, T vz, Real omegaPlus, std::array<T, d3q19::Q>& omegaS) {
   using namespace d3q19;
-  Pops feqV;
+  std::array<T, Q> feqV;
   equilibria(rho, vx, vy, vz, feqV);
   switch (op) {
   case SolidOperator::NobleTorczynski:

@@ -228,8 +228,8 @@ inline void fluidRow(const Relaxation& rel, const Real* F, const Real* const* ro
   res.nonFinite += bad;
 }
 
-//! Row scratch of psmRow(): per cell of the row the fluid moments and, per slot k, the weight, the
-//! particle surface velocity, the lever arm and the momentum exchange (25 nx values).
+//! Row scratch of psmRow(): per cell of the row the fluid fraction 1 - B and, per slot k, the weight,
+//! the particle surface velocity, the lever arm and the momentum exchange (25 nx values; 0-3 unused).
 struct PsmRowScratch {
   AlignedVector<Real> data;
   int nx = 0;
@@ -238,13 +238,13 @@ struct PsmRowScratch {
     data.assign(std::size_t(25) * n, 0.0);
   }
   Real* at(int field) { return data.data() + std::size_t(field) * nx; }
-  // fields: 0 rho, 1-3 u, 4 fluid fraction 1 - B; slot k: 5 + 10 k + {0 B, 1-3 v_p, 4-6 r, 7-9 momentum}
+  // fields: 4 fluid fraction 1 - B; slot k: 5 + 10 k + {0 B, 1-3 v_p, 4-6 r, 7-9 momentum}
 };
 
-//! PSM update of the cells x0 <= x < x1 of an interior row that holds PSM cells, vectorised over x like
+//! PSM update of the cells x0 <= x < x1 of an interior row that holds PSM cells, four cells at a time like
 //! fluidRow(): every cell is computed as f + (1 - B) Delta + sum_k B_k Omega^s_k, with B = 0 and no slots in
-//! its fluid cells (identical to the plain collision). Scalar pre-pass: slot weights and surface
-//! velocities; scalar post-pass: forces and torques of the particles.
+//! its fluid cells (the plain collision). Scalar pre-pass: slot weights and surface velocities; scalar
+//! post-pass: forces and torques of the particles; the (x1 - x0) % 4 tail cells go through collideCell().
 inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc, Real* __restrict buf,
                    PsmRowScratch& sc, int x0, int x1, Real* load, SweepResult& res) {
   using d3q19::w;
@@ -254,10 +254,6 @@ inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc
   const ParticleSet& ps = *in.particles;
   const SolverParams& prm = *in.params;
   const int nx = g.nx;
-  Real* __restrict rho = sc.at(0);
-  Real* __restrict ux = sc.at(1);
-  Real* __restrict uy = sc.at(2);
-  Real* __restrict uz = sc.at(3);
   Real* __restrict fl = sc.at(4);
   Real* __restrict B[kMaxOverlap];
   Real* __restrict V[kMaxOverlap][3];
@@ -271,10 +267,13 @@ inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc
       M[k][a] = sc.at(12 + 10 * k + a);
     }
   }
+  const int xv = x0 + (x1 - x0) / 4 * 4; // [x0, xv) vectorised, [xv, x1) scalar tail
   // Pre-pass: slot weights (renormalised), surface velocity v_p = V + W x r at the cell centre.
-  for (int x = x0; x < x1; ++x) {
+  int slots = 0; // most slots any cell of [x0, xv) uses: the main loop skips the unused ones
+  for (int x = x0; x < xv; ++x) {
     const std::size_t n = base + x;
     const int nOver = psm.nOverlap[n];
+    slots = std::max(slots, std::min(nOver, kMaxOverlap));
     Real scale = 1;
     const Real Bsum = nOver ? cellWeight(psm, N, n, scale) : 0;
     fl[x] = 1 - Bsum;
@@ -301,99 +300,52 @@ inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc
       }
     }
   }
-  // Moments.
+  // Main loop, four cells per iteration: f + (1 - B) Delta + sum_k B_k Omega^s_k, momentum exchange per slot.
   const Real Fx = prm.bodyForce[0], Fy = prm.bodyForce[1], Fz = prm.bodyForce[2];
-  for (int x = x0; x < x1; ++x) {
-    rho[x] = rowSrc[0][x];
-    ux[x] = uy[x] = uz[x] = 0;
-  }
-  for (int i = 1; i < Q; ++i) {
-    const Real* __restrict si = rowSrc[i];
-    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2];
-    for (int x = x0; x < x1; ++x) {
-      const Real v = si[x];
-      rho[x] += v;
-      ux[x] += cx * v;
-      uy[x] += cy * v;
-      uz[x] += cz * v;
-    }
-  }
-  const Real wp = in.rel.omegaPlus, wm = in.rel.omegaMinus, kp = 1 - 0.5 * wp, km = 1 - 0.5 * wm;
   const SolidOperator op = prm.solidOperator;
   Real maxU2 = res.maxU2;
   std::size_t bad = 0;
-  {
-    const Real* __restrict s0 = rowSrc[0];
-    for (int x = x0; x < x1; ++x) { // Guo velocity and the rest population
-      const Real inv = 1 / rho[x];
-      const Real vx = (ux[x] + 0.5 * Fx) * inv, vy = (uy[x] + 0.5 * Fy) * inv, vz = (uz[x] + 0.5 * Fz) * inv;
-      ux[x] = vx;
-      uy[x] = vy;
-      uz[x] = vz;
-      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
-      const Real f0 = s0[x], feq0 = w[0] * rho[x] * (1 - 1.5 * uu);
-      Real acc = f0 + fl[x] * (-wp * (f0 - feq0) + kp * w[0] * (-3 * uF));
-      for (int k = 0; k < kMaxOverlap; ++k) {
-        const Real pv = V[k][0][x] * V[k][0][x] + V[k][1][x] * V[k][1][x] + V[k][2][x] * V[k][2][x];
-        const Real feqV0 = w[0] * rho[x] * (1 - 1.5 * pv);
-        const Real om = op == SolidOperator::NobleTorczynski ? feqV0 - feq0
-                        : op == SolidOperator::Superposition ? feqV0 - f0 + (1 - wp) * (f0 - feq0)
-                                                             : 0.0;
-        acc += B[k][x] * om;
+  for (int x = x0; x < xv; x += 4) {
+    std::array<Real4, Q> f, delta, feqU, omS;
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) f[i] = load4(rowSrc[i] + x);
+    Real4 rho, jx, jy, jz;
+    moments(f, rho, jx, jy, jz);
+    const Real4 inv = 1.0 / rho;
+    const Real4 ux = (jx + 0.5 * Fx) * inv, uy = (jy + 0.5 * Fy) * inv, uz = (jz + 0.5 * Fz) * inv;
+    collisionIncrement(in.rel, f, rho, ux, uy, uz, Fx, Fy, Fz, delta);
+    const Real4 fluid = load4(fl + x);
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) delta[i] = f[i] + fluid * delta[i]; // delta now holds the result
+    equilibria(rho, ux, uy, uz, feqU);
+    for (int k = 0; k < slots; ++k) {
+      const Real4 b = load4(B[k] + x);
+      solidOperator(op, f, feqU, rho, load4(V[k][0] + x), load4(V[k][1] + x), load4(V[k][2] + x), in.rel.omegaPlus,
+                    omS);
+      Real4 mx = b - b, my = mx, mz = mx;
+#pragma GCC unroll 19
+      for (int i = 0; i < Q; ++i) {
+        delta[i] += b * omS[i];
+        if (c[i][0]) mx += c[i][0] > 0 ? omS[i] : -omS[i];
+        if (c[i][1]) my += c[i][1] > 0 ? omS[i] : -omS[i];
+        if (c[i][2]) mz += c[i][2] > 0 ? omS[i] : -omS[i];
       }
-      buf[x] = acc;
-      maxU2 = std::max(maxU2, uu);
-      bad += (rho[x] - rho[x] == 0) ? 0 : 1;
+      store4(M[k][0] + x, b * mx);
+      store4(M[k][1] + x, b * my);
+      store4(M[k][2] + x, b * mz);
+    }
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) store4(buf + std::size_t(i) * nx + x, delta[i]);
+    const Real4 uu = ux * ux + uy * uy + uz * uz, fin = rho - rho;
+    for (int l = 0; l < 4; ++l) {
+      maxU2 = std::max(maxU2, uu[l]);
+      bad += fin[l] == 0 ? 0 : 1;
     }
   }
-  for (int i = 1; i < Q; i += 2) { // pairs (i, i + 1 = opp(i))
-    const Real* __restrict sa = rowSrc[i];
-    const Real* __restrict sb = rowSrc[i + 1];
-    Real* __restrict ba = buf + std::size_t(i) * nx;
-    Real* __restrict bb = buf + std::size_t(i + 1) * nx;
-    const Real cx = c[i][0], cy = c[i][1], cz = c[i][2], wi = w[i];
-    const Real cF = cx * Fx + cy * Fy + cz * Fz;
-#pragma omp simd
-    for (int x = x0; x < x1; ++x) {
-      const Real r = rho[x], vx = ux[x], vy = uy[x], vz = uz[x];
-      const Real cu = cx * vx + cy * vy + cz * vz;
-      const Real uu = vx * vx + vy * vy + vz * vz, uF = vx * Fx + vy * Fy + vz * Fz;
-      const Real eqE = wi * r * (1 + 4.5 * cu * cu - 1.5 * uu), eqO = wi * r * 3 * cu;
-      const Real feqA = eqE + eqO, feqB = eqE - eqO;
-      const Real fa = sa[x], fb = sb[x];
-      const Real dPlus = -wp * (0.5 * (fa + fb) - eqE) + kp * wi * (9 * cu * cF - 3 * uF);
-      const Real dMinus = -wm * (0.5 * (fa - fb) - eqO) + km * wi * 3 * cF;
-      Real accA = fa + fl[x] * (dPlus + dMinus), accB = fb + fl[x] * (dPlus - dMinus);
-      for (int k = 0; k < kMaxOverlap; ++k) {
-        const Real px = V[k][0][x], py = V[k][1][x], pz = V[k][2][x];
-        const Real cv = cx * px + cy * py + cz * pz, vv = px * px + py * py + pz * pz;
-        const Real vE = wi * r * (1 + 4.5 * cv * cv - 1.5 * vv), vO = wi * r * 3 * cv;
-        const Real feqVA = vE + vO, feqVB = vE - vO;
-        Real omA, omB; // Omega^s of directions i and opp(i) (Psm.hpp)
-        if (op == SolidOperator::NobleTorczynski) {
-          omA = fb - fa + feqVA - feqB;
-          omB = fa - fb + feqVB - feqA;
-        } else if (op == SolidOperator::Superposition) {
-          omA = feqVA - fa + (1 - wp) * (fa - feqA);
-          omB = feqVB - fb + (1 - wp) * (fb - feqB);
-        } else {
-          omA = fb - feqVB + feqVA - fa;
-          omB = fa - feqVA + feqVB - fb;
-        }
-        const Real b = B[k][x];
-        accA += b * omA;
-        accB += b * omB;
-        const Real m = b * (omA - omB); // momentum given to the fluid along c_i
-        M[k][0][x] += m * cx;
-        M[k][1][x] += m * cy;
-        M[k][2][x] += m * cz;
-      }
-      ba[x] = accA;
-      bb[x] = accB;
-    }
-  }
+  res.maxU2 = maxU2;
+  res.nonFinite += bad;
   // Post-pass: force F = -sum B Omega^s c on each slot's particle, torque r x F.
-  for (int x = x0; x < x1; ++x) {
+  for (int x = x0; x < xv; ++x) {
     const std::size_t n = base + x;
     const int nOver = psm.nOverlap[n];
     for (int k = 0; k < nOver && k < kMaxOverlap; ++k) {
@@ -411,8 +363,11 @@ inline void psmRow(const SweepInput& in, int y, int z, const Real* const* rowSrc
       }
     }
   }
-  res.maxU2 = maxU2;
-  res.nonFinite += bad;
+  for (int x = xv; x < x1; ++x) { // scalar tail
+    Pops f;
+    for (int i = 0; i < Q; ++i) f[i] = rowSrc[i][x];
+    collideCell(in, x, y, z, f, buf + x, std::size_t(nx), load, res);
+  }
 }
 
 //! Wrapped neighbour coordinate along an axis, or -1 if it lies outside a non-periodic face.

@@ -61,23 +61,27 @@ void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, 
       std::fill(col.begin(), col.end(), 0.0);
       std::fill(diff.begin(), diff.end(), 0.0);
       bool any = false;
+      Real dx[64], half[64]; // s <= 64 (checked by SolverParams::validate)
+      for (int a = 0; a < sc; ++a) dx[a] = gx + (a + 0.5) * h - centre[0];
+      const Real zc = centre[2] - lo[2]; // local z: cell k spans [k, k + 1)
+      const Real zMinL = zMin - lo[2], zMaxL = zMax - lo[2];
       for (int b = 0; b < sc; ++b) {
         const Real dy = gy + (b + 0.5) * h - centre[1];
+        const Real rr = r2 - dy * dy;
+#pragma omp simd
+        for (int a = 0; a < sc; ++a) half[a] = std::sqrt(std::max(rr - dx[a] * dx[a], Real(0)));
         for (int a = 0; a < sc; ++a) {
-          const Real dx = gx + (a + 0.5) * h - centre[0];
-          const Real q = r2 - dx * dx - dy * dy;
-          if (q <= 0) continue;
-          const Real half = std::sqrt(q);
-          const Real zlo = std::max(centre[2] - half, zMin), zhi = std::min(centre[2] + half, zMax);
+          if (half[a] <= 0) continue;
+          const Real zlo = std::max(zc - half[a], zMinL), zhi = std::min(zc + half[a], zMaxL);
           if (zhi <= zlo) continue;
-          const int kLo = int(std::floor(zlo)) - lo[2];
-          const int kHi = std::min(int(std::floor(zhi)), hi[2]) - lo[2];
+          const int kLo = int(zlo); // zlo >= 0 in local coordinates: truncation is floor
+          const int kHi = std::min(int(zhi), spanZ - 1);
           any = true;
           if (kLo == kHi) {
             col[kLo] += zhi - zlo;
           } else {
-            col[kLo] += (kLo + lo[2] + 1) - zlo;
-            col[kHi] += zhi - (kHi + lo[2]);
+            col[kLo] += (kLo + 1) - zlo;
+            col[kHi] += zhi - kHi;
             diff[kLo + 1] += 1; // cells kLo+1 .. kHi-1 are crossed completely
             diff[kHi] -= 1;
           }

@@ -30,7 +30,7 @@ struct CellFraction {
 //! are skipped; columns at least one cell inside its silhouette use max(2, s/3) samples per side.
 //! Results are appended to out.
 //! Measured worst relative error of the sum over a sphere against 4/3 pi r^3, r = 2.5 ... 10, random
-//! offsets: 1.03e-3 (s = 8), 4.4e-4 (s = 12, the default), 2.4e-4 (s = 16).
+//! offsets: 1.03e-3 (s = 8), 4.5e-4 (s = 12, the default), 2.4e-4 (s = 16); 1 <= s <= 64.
 void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, const Real centre[3], Real r,
                          int s, std::vector<CellFraction>& out);
 

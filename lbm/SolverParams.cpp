@@ -13,7 +13,7 @@ void SolverParams::validate() const {
   if (!(tau > 0.5) || !std::isfinite(tau))
     fail("tau = " + std::to_string(tau) + " must exceed 1/2 (nu = (tau - 1/2)/3 would be <= 0)");
   if (collision == CollisionModel::TRT && !(magic > 0)) fail("magic must be > 0");
-  if (subSamples < 1) fail("subSamples must be >= 1");
+  if (subSamples < 1 || subSamples > 64) fail("subSamples must lie in [1, 64]");
   if (!(rho0 > 0)) fail("rho0 must be > 0");
   for (int a = 0; a < 3; ++a)
     if ((faces[2 * a].kind == BoundaryKind::Periodic) != (faces[2 * a + 1].kind == BoundaryKind::Periodic))

@@ -39,7 +39,7 @@ struct SolverParams {
   bool periodic(int a) const { return faces[2 * a].kind == BoundaryKind::Periodic; }
 
   //! Throws std::invalid_argument naming the offending field: grid >= 1 cell per axis, tau <= 1/2,
-  //! magic <= 0, subSamples < 1, mismatched periodic faces, non-positive rho0 or face density,
+  //! magic <= 0, subSamples outside [1, 64], mismatched periodic faces, non-positive rho0 or face density,
   //! machWarn > machLimit.
   void validate() const;
 };

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Open faces in a duct with walls on x and y: pressure faces (non-equilibrium extrapolation) filling at
-// rest, staged gradients and slice profiles of the seepage column; a velocity inlet.
+// Face boundaries: pressure faces (non-equilibrium extrapolation) filling a duct at rest, staged
+// gradients and slice profiles of the seepage column; a velocity inlet; a moving wall (Couette).
 #include <gtest/gtest.h>
 
 #include "TestUtil.hpp"
@@ -8,7 +8,7 @@
 namespace lbm {
 namespace {
 
-TEST(PressureFace, EqualPressureFacesKeepFluidAtRest) {
+TEST(OpenBoundary, EqualPressureFacesKeepFluidAtRest) {
   // Walls on x and y, both z faces at rho = 1.002, start at rho = 1: the box fills to rho = 1.002 at rest.
   // Tolerance: |rho - 1.002| < 1e-10; |u| < 1e-8: the fill transient leaves a non-decaying velocity
   // pattern in the wall cells next to the pressure faces, measured 5.6e-9 (steady from step 1000 to
@@ -25,7 +25,7 @@ TEST(PressureFace, EqualPressureFacesKeepFluidAtRest) {
   for (Real u : s.velocity()) EXPECT_NEAR(u, 0.0, 1e-8);
 }
 
-TEST(PressureFace, StagedPressureGradientAndSliceProfiles) {
+TEST(OpenBoundary, StagedPressureGradientAndSliceProfiles) {
   // Seepage column without grains (walls on x, y; pressure on z): the excess pressure profile is linear
   // between the face values cs^2 (rho_w - 1) (1e-3 of the drop: the duct flow only adds O(u^2)), and the
   // mass flux rho q is the same in every slice (mass conservation, 1e-6 relative; q itself varies as
@@ -51,7 +51,7 @@ TEST(PressureFace, StagedPressureGradientAndSliceProfiles) {
   }
 }
 
-TEST(PressureFace, VelocityInletFixesTheDischarge) {
+TEST(OpenBoundary, VelocityInletFixesTheDischarge) {
   // Velocity inlet u = (0, 0, U) on z = 0, pressure outlet rho = 1 on z = nz, walls on x and y. Ladd's
   // half-way condition injects rho_c U per inlet cell (Velocity wins over Wall at the edges), so at
   // steady state the mass flux sum rho u_z of every slice equals U sum rho over the inlet layer.
@@ -79,6 +79,22 @@ TEST(PressureFace, VelocityInletFixesTheDischarge) {
   };
   const Real injected = 0.01 * sliceSum(0, false);
   for (int k = 0; k < p.nz; ++k) EXPECT_NEAR(sliceSum(k, true) / injected, 1.0, 1e-6) << k;
+}
+
+TEST(OpenBoundary, MovingWallGivesExactCouetteProfile) {
+  // Plane Couette: wall at x = 0 at rest, wall at x = W moving with u_z = U (Ladd's moving bounce-back),
+  // periodic y and z. Reference u_z(x) = U x / W at the cell centres; half-way bounce-back is exact for a
+  // linear profile, tolerance 1e-9 of U (steady-state residual).
+  SolverParams p;
+  p.nx = 10;
+  p.ny = p.nz = 1;
+  p.face(Face::XMin).kind = p.face(Face::XMax).kind = BoundaryKind::Wall;
+  LbmSolver s(p);
+  const Real U = 0.01;
+  s.setFaceVelocity(Face::XMax, Vec3(0, 0, U));
+  test::runToSteadyState(s, 200, 100000, 1e-12);
+  const std::vector<Real>& u = s.velocity();
+  for (int x = 0; x < p.nx; ++x) EXPECT_NEAR(u[2 * s.grid().cells() + x], U * (x + 0.5) / p.nx, 1e-9 * U) << x;
 }
 
 } // namespace

@@ -25,16 +25,19 @@ double seconds() {
 
 struct Bed {
   std::vector<Real> pos, vel, radius;
-  Real solid = 0;
+  Real solid = 0, diameter = 0;
 };
 
-//! FCC lattice (4 spheres per cube of side A) of spheres of diameter d, radius shrunk so that the solid
-//! fraction is 0.74 * (r / r_touch)^3 = 0.6, centres jittered by +-0.1 d.
+//! FCC lattice (4 spheres per cube of side a) of spheres of diameter ~d filling the periodic box: m = n / A
+//! cubes per side (A the cube side for diameter d), the radius then set so that the solid fraction is
+//! 0.74048 (r / r_touch)^3 = 0.6, centres jittered by +-0.1 d (jittered neighbours may overlap slightly,
+//! as in a compressed packing; their shared cells use the two PSM slots).
 Bed fccBed(int n, Real d) {
   Bed bed;
-  const Real r = d / 2, rTouch = r / std::cbrt(0.6 / 0.74048), A = rTouch * 2 * std::sqrt(2.0);
-  const int m = int(std::floor(n / A));
-  const Real a = Real(n) / m; // stretch to fit the periodic box exactly
+  const Real shrink = std::cbrt(0.6 / 0.74048);
+  const Real A = d / 2 / shrink * 2 * std::sqrt(2.0);
+  const int m = std::max(1, int(std::lround(n / A)));
+  const Real a = Real(n) / m, r = a / (2 * std::sqrt(2.0)) * shrink;
   std::mt19937 rng(3);
   std::uniform_real_distribution<Real> jit(-0.1 * d, 0.1 * d);
   const Real basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
@@ -48,6 +51,7 @@ Bed fccBed(int n, Real d) {
           bed.radius.push_back(r);
         }
   bed.solid = bed.radius.size() * 4.0 / 3 * M_PI * r * r * r / (Real(n) * n * n);
+  bed.diameter = 2 * r;
   return bed;
 }
 
@@ -68,8 +72,8 @@ int main(int argc, char** argv) {
   std::printf("lbm-bench: %d^3 cells, %d timed steps per case, D3Q19 double precision, TRT\n", n, steps);
 
   double bw[3] = {0, 0, 0}, fluid[3] = {0, 0, 0}, psm[3] = {0, 0, 0}, mapSec[3] = {0, 0, 0};
-  double bytesPerCell = 0, porosity = 0;
-  std::size_t spheres = 0;
+  double bytesPerCell = 0, porosity = 0, diameter = 0, eps = 0;
+  std::size_t spheres = 0, overflow = 0;
   for (int t : {1, 2}) {
     omp_set_num_threads(t);
     bw[t] = bench::triadBandwidth(triadN, 5);
@@ -87,10 +91,15 @@ int main(int argc, char** argv) {
       const Bed bed = fccBed(n, 8.0);
       spheres = bed.radius.size();
       porosity = 1 - bed.solid;
+      diameter = bed.diameter;
       s.initialiseEquilibrium(1.0, Vec3(0, 0, 0.001));
       const double t0 = seconds();
       s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
       mapSec[t] = seconds() - t0;
+      overflow = s.overflowCells();
+      eps = 0;
+      for (Real e : s.solidFraction()) eps += std::min(e, 1.0);
+      eps /= double(s.grid().cells());
       psm[t] = mlups(s, steps);
     }
     const double roof = bw[t] / 304.0 / 1e6;
@@ -98,8 +107,9 @@ int main(int argc, char** argv) {
                 "(%.0f%%), sphere mapping %.3f s\n",
                 t, bw[t] / 1e9, roof, fluid[t], 100 * fluid[t] / roof, psm[t], 100 * psm[t] / roof, mapSec[t]);
   }
-  std::printf("bed: %zu spheres, d = 8 cells, porosity %.3f; memory %.0f bytes per cell\n", spheres, porosity,
-              bytesPerCell);
+  std::printf("bed: %zu spheres, d = %.2f cells, porosity %.3f (mapped %.3f), %zu cells with > %d solids; "
+              "memory %.0f bytes per cell\n",
+              spheres, diameter, porosity, 1 - eps, overflow, kMaxOverlap, bytesPerCell);
   std::printf("mlups_fluid_1t=%.1f mlups_fluid_2t=%.1f mlups_psm_2t=%.1f roofline_mlups_2t=%.1f bytes_per_cell=%.0f\n",
               fluid[1], fluid[2], psm[2], bw[2] / 304.0 / 1e6, bytesPerCell);
   return 0;

@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
       porosity = 1 - bed.solid;
       diameter = bed.diameter;
       s.initialiseEquilibrium(1.0, Vec3(0, 0, 0.001));
-      const double t0 = seconds();
+      s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data()); // allocates
+      const double t0 = seconds(); // steady-state cost of one re-mapping (done every coupled step)
       s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
       mapSec[t] = seconds() - t0;
       overflow = s.overflowCells();

@@ -155,6 +155,24 @@ class PsmEngine:
         self.O.engines = engines[:idx] + [r] + engines[idx:]
         return r
 
+    def run(self, duration, stage="run", every=5.0, until=None):
+        """Advance the coupled scene by ``duration`` simulated seconds (whole LBM steps), printing
+        progress on stderr (stage, step, simulated time, wall time, estimated time left) every ``every``
+        wall seconds. ``until()`` (optional) is checked after every LBM step and ends the run early when
+        true. Returns the number of LBM steps run."""
+        if self.n_sub is None:
+            raise RuntimeError("PsmEngine.run: attach() (or add runner()) first")
+        prog = self.progress or Progress(every=every)
+        prog.start_stage(stage)
+        total = max(1, int(round(duration / self.dt_lbm)))
+        for k in range(total):
+            self.O.run(self.n_sub, True)
+            prog.update(self.O.iter, self.O.time, done=k + 1, total=total,
+                        extra="Ma=%.3g" % self.coupler.max_mach())
+            if until is not None and until():
+                return k + 1
+        return total
+
     @property
     def dt_lbm(self):
         return self.coupler.dt_lbm

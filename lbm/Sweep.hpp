@@ -4,7 +4,8 @@
     Building blocks (inline, per cell): gatherCell() pulls f_i(x) = f*_i(x - c_i) from the source
     array with the face boundaries of Boundary.hpp; collisionIncrement() (Collision.hpp) relaxes a
     fluid cell; the PSM cell update mixes in the solid operator (Psm.hpp) and adds the momentum
-    exchange to its particles. Pure fluid rows take a vectorised path without PSM or boundary logic. */
+    exchange to its particles (detail/CellKernels.hpp). Interior rows take the vectorised row kernels
+    of detail/RowKernels.hpp (pure fluid, or with PSM cells) without boundary logic. */
 #pragma once
 
 #include <array>

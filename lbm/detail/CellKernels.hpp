@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+/*! \file CellKernels.hpp
+    \brief Scalar per-cell building blocks of the sweep: the boundary-aware pull (gatherCell) and the
+    collision of one cell with its PSM slots (collideCell). Used for boundary cells, the tails of PSM
+    rows and the on-demand moments. */
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "lbm/Boundary.hpp"
+#include "lbm/Sweep.hpp"
+
+namespace lbm::detail {
+
+using d3q19::Q;
+using d3q19::c;
+
+//! Post-collision density and velocity j*/rho* of cell m.
+inline void postMoments(const Real* src, std::size_t N, std::size_t m, Real& rho, Real u[3]) {
+  rho = u[0] = u[1] = u[2] = 0;
+  for (int k = 0; k < Q; ++k) {
+    const Real fk = src[std::size_t(k) * N + m];
+    rho += fk;
+    for (int a = 0; a < 3; ++a) u[a] += c[k][a] * fk;
+  }
+  for (int a = 0; a < 3; ++a) u[a] /= rho;
+}
+
+//! Pull of all 19 populations of cell (x, y, z) with periodic wrap and the face boundaries.
+inline void gatherCell(const SweepInput& in, int x, int y, int z, Pops& f) {
+  const Grid& g = *in.grid;
+  const std::size_t N = g.cells(), n = g.index(x, y, z);
+  const int ext[3] = {g.nx, g.ny, g.nz};
+  const int pos[3] = {x, y, z};
+  bool haveCell = false;
+  Real rhoC = 1, uC[3] = {0, 0, 0};
+  for (int i = 0; i < Q; ++i) {
+    int s[3];
+    bool outside[3] = {false, false, false};
+    int face = -1, prec = 0;
+    for (int a = 0; a < 3; ++a) {
+      s[a] = pos[a] - c[i][a];
+      int cand = -1;
+      if (s[a] < 0) {
+        if (in.periodic[a]) s[a] += ext[a]; else cand = 2 * a;
+      } else if (s[a] >= ext[a]) {
+        if (in.periodic[a]) s[a] -= ext[a]; else cand = 2 * a + 1;
+      }
+      if (cand >= 0) {
+        outside[a] = true;
+        const int p = boundaryPrecedence(in.params->faces[cand].kind);
+        if (p > prec) { prec = p; face = cand; }
+      }
+    }
+    if (face < 0) {
+      f[i] = in.src[std::size_t(i) * N + g.index(s[0], s[1], s[2])];
+      continue;
+    }
+    const FaceBoundary& fb = in.params->faces[face];
+    if (fb.kind == BoundaryKind::Pressure) {
+      // The ghost node x - c_i lies beyond the face; its in-domain neighbour along the face normal is
+      // the source with the outside coordinates pulled back into the boundary layer.
+      for (int a = 0; a < 3; ++a)
+        if (outside[a]) s[a] = pos[a];
+      const std::size_t m = g.index(s[0], s[1], s[2]);
+      Real rhoM, uM[3];
+      postMoments(in.src, N, m, rhoM, uM);
+      f[i] = pressureExtrapolation(i, in.src[std::size_t(i) * N + m], fb.density, rhoM, uM[0], uM[1], uM[2]);
+      continue;
+    }
+    if (!haveCell) { // post-collision density of the boundary cell itself
+      postMoments(in.src, N, n, rhoC, uC);
+      haveCell = true;
+    }
+    f[i] = bounceBack(i, in.src[std::size_t(d3q19::opp(i)) * N + n], rhoC, fb.velocity);
+  }
+}
+
+//! Total weight of a cell's slots after renormalisation (sum B <= 1) and the factor applied to each B_s.
+inline Real cellWeight(const PsmSlots& psm, std::size_t N, std::size_t n, Real& scale) {
+  Real b = 0;
+  for (int k = 0; k < psm.nOverlap[n]; ++k) b += psm.B[k * N + n];
+  scale = b > 1 ? 1 / b : 1;
+  return std::min(b, Real(1));
+}
+
+//! Minimum-image lever arm from the particle centre to the cell centre on periodic axes.
+inline void leverArm(const SweepInput& in, const Real xc[3], const Real* X, Real r[3]) {
+  for (int a = 0; a < 3; ++a) {
+    r[a] = xc[a] - X[a];
+    if (in.periodic[a]) {
+      const Real L = in.grid->extent(a);
+      r[a] -= L * std::nearbyint(r[a] / L);
+    }
+  }
+}
+
+//! Collision of one cell (PSM or not) from its streamed populations f; writes the 19 results to
+//! out[i * stride] and adds the momentum exchange of its slots to load.
+inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f, Real* out, std::size_t stride,
+                        Real* load, SweepResult& res) {
+  const Grid& g = *in.grid;
+  const std::size_t N = g.cells(), n = g.index(x, y, z);
+  const SolverParams& prm = *in.params;
+  Pops delta;
+  Real rho, jx, jy, jz;
+  moments(f, rho, jx, jy, jz);
+  const PsmSlots& psm = *in.psm;
+  const int nOver = psm.nOverlap[n];
+  Real scale = 1;
+  const Real Bsum = nOver ? cellWeight(psm, N, n, scale) : 0;
+  const Real fluid = 1 - Bsum;
+  const Real* F = prm.bodyForce;
+  // Guo velocity with the full force: then (1 - B) Delta adds exactly (1 - B) F of momentum (walberla PSMSweep).
+  const Real ux = (jx + 0.5 * F[0]) / rho, uy = (jy + 0.5 * F[1]) / rho, uz = (jz + 0.5 * F[2]) / rho;
+  if (!(rho - rho == 0)) ++res.nonFinite;
+  res.maxU2 = std::max(res.maxU2, ux * ux + uy * uy + uz * uz);
+  collisionIncrement(in.rel, f, rho, ux, uy, uz, F[0], F[1], F[2], delta);
+  if (nOver == 0) {
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) out[i * stride] = f[i] + delta[i];
+    return;
+  }
+  Pops acc, feqU, omS;
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) acc[i] = f[i] + fluid * delta[i];
+  equilibria(rho, ux, uy, uz, feqU);
+  const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
+  const std::size_t np = in.particles->size();
+  for (int k = 0; k < nOver; ++k) {
+    const std::int32_t pid = psm.pid[k * N + n];
+    const Real Bk = psm.B[k * N + n] * scale;
+    Real v[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+    if (pid >= 0) { // surface velocity v_p = V + W x (x_cell - X)
+      const ParticleSet& ps = *in.particles;
+      leverArm(in, xc, &ps.pos[3 * pid], r);
+      const Real* V = &ps.vel[3 * pid];
+      const Real* W = &ps.angVel[3 * pid];
+      v[0] = V[0] + W[1] * r[2] - W[2] * r[1];
+      v[1] = V[1] + W[2] * r[0] - W[0] * r[2];
+      v[2] = V[2] + W[0] * r[1] - W[1] * r[0];
+    }
+    solidOperator(prm.solidOperator, f, feqU, rho, v[0], v[1], v[2], in.rel.omegaPlus, omS);
+    Real mx = 0, my = 0, mz = 0; // sum_i Omega^s_i c_i
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) {
+      acc[i] += Bk * omS[i];
+      mx += omS[i] * c[i][0];
+      my += omS[i] * c[i][1];
+      mz += omS[i] * c[i][2];
+    }
+    // Force on the solid: minus the momentum the solid operator gives the fluid (DESIGN.md; walberla PSMSweep).
+    const Real Fx = -Bk * mx, Fy = -Bk * my, Fz = -Bk * mz;
+    Real* L = load + 6 * (pid >= 0 ? std::size_t(pid) : np);
+    L[0] += Fx;
+    L[1] += Fy;
+    L[2] += Fz;
+    if (prm.computeTorque && pid >= 0) { // T = (x_cell - X) x F
+      L[3] += r[1] * Fz - r[2] * Fy;
+      L[4] += r[2] * Fx - r[0] * Fz;
+      L[5] += r[0] * Fy - r[1] * Fx;
+    }
+  }
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) out[i * stride] = acc[i];
+}
+
+//! Full update of one cell with the boundary-aware gather.
+inline void updateCell(const SweepInput& in, int x, int y, int z, Real* out, std::size_t stride, Real* load,
+                       SweepResult& res) {
+  Pops f;
+  gatherCell(in, x, y, z, f);
+  collideCell(in, x, y, z, f, out, stride, load, res);
+}
+
+} // namespace lbm::detail

@@ -27,6 +27,14 @@ lbm::PsmWeighting weightingOf(const std::string& s) {
     throw std::invalid_argument("Coupler: weighting must be \"tau\" or \"eps\", got \"" + s + "\"");
 }
 
+lbm::SolidOperator solidOperatorOf(const std::string& s) {
+    if (s == "nt") return lbm::SolidOperator::NobleTorczynski;
+    if (s == "solid-eq") return lbm::SolidOperator::SolidEquilibrium;
+    if (s == "superposition") return lbm::SolidOperator::Superposition;
+    throw std::invalid_argument("Coupler: solid operator must be \"nt\", \"solid-eq\" or \"superposition\", got \"" +
+                                s + "\"");
+}
+
 int cellsAlong(const CouplerParams& p, int a) {
     static const char* axis[] = {"x", "y", "z"};
     const double extent = p.boxMax[a] - p.boxMin[a];
@@ -68,6 +76,7 @@ struct Coupler::Impl {
         s.tau = p.tau;
         s.magic = p.magic;
         s.weighting = weightingOf(p.weighting);
+        s.solidOperator = solidOperatorOf(p.solidOperator);
         s.computeTorque = p.torque;
         for (int a = 0; a < 3; ++a) {
             lbm::FaceBoundary lo, hi;

@@ -116,6 +116,7 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("collision", &CouplerParams::collision)
         .def_readwrite("magic", &CouplerParams::magic)
         .def_readwrite("weighting", &CouplerParams::weighting)
+        .def_readwrite("solid_operator", &CouplerParams::solidOperator)
         .def_property(
             "boundary", [](const CouplerParams&) { return py::none(); },
             [](CouplerParams& p, const std::array<std::string, 3>& b) {

@@ -49,12 +49,14 @@ class PsmEngine:
                   pressures [Pa] at the z faces; body_acceleration=(ax,ay,az) [m/s^2] drives the fluid)
       tau         relaxation time [-]; the LBM step is dt = (tau - 1/2) dx^2 / (3 nu)
       collision   "trt" (magic 3/16, default) or "bgk";  weighting: "tau" or "eps" (PSM B)
+      solid_operator  "nt" (Eq. 28 of Owen et al. 2011, the seed paper's form) or "solid-eq" (Eq. 33,
+                  the most accurate drag: Zick & Homsy -0.4 % vs -3.8 % at 16 cells per d) or "superposition"
       torque      compute hydrodynamic torques (switch off when rotations are blocked)
       bodies      ids to couple (default: every dynamic sphere)
     """
 
     def __init__(self, O, domain, fluid=None, resolution=None, bc=None, tau=0.56, collision="trt",
-                 weighting="tau", torque=True, bodies=None, gravity=None, progress=None):
+                 weighting="tau", solid_operator="nt", torque=True, bodies=None, gravity=None, progress=None):
         if resolution is None or resolution <= 0:
             raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
         fluid = {**dict(rho=1000.0, nu=1e-6), **(fluid or {})}
@@ -66,7 +68,7 @@ class PsmEngine:
         p.box_min, p.box_max = self._domain
         p.dx = float(resolution)
         p.rho_f, p.nu_f, p.tau = float(fluid["rho"]), float(fluid["nu"]), float(tau)
-        p.collision, p.weighting, p.torque = collision, weighting, bool(torque)
+        p.collision, p.weighting, p.solid_operator, p.torque = collision, weighting, solid_operator, bool(torque)
         p.boundary = [bc["x"], bc["y"], bc["z"]]
         p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])
         p.body_acceleration = tuple(map(float, bc["body_acceleration"]))

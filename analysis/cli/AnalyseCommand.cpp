@@ -52,17 +52,8 @@ int runAnalyse(int argc, char** argv) {
     return guarded("analyse", [&] {
         const auto args = foldMultiValues(argc, argv, {{"--z-range", 2}});
         const auto desc = analyseOptions();
-        po::options_description all;
-        all.add(desc).add_options()("snapshot", po::value<std::vector<std::string>>());
-        po::positional_options_description pos;
-        pos.add("snapshot", -1);
         po::variables_map vm;
-        po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-        po::notify(vm);
-        if (vm.count("help")) {
-            std::cout << desc << '\n';
-            return kExitOk;
-        }
+        if (!parseCommandLine(args, desc, "snapshot", vm)) return kExitOk;
         if (!vm.count("snapshot")) throw UsageError("no SNAPSHOT given");
         const auto files = vm["snapshot"].as<std::vector<std::string>>();
 

@@ -90,4 +90,20 @@ int guarded(const std::string& command, const std::function<int()>& body) {
     }
 }
 
+bool parseCommandLine(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
+                      const char* positional, boost::program_options::variables_map& vm) {
+    namespace po = boost::program_options;
+    po::options_description all;
+    all.add(desc).add_options()(positional, po::value<std::vector<std::string>>());
+    po::positional_options_description pos;
+    pos.add(positional, -1);
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+        std::cout << desc << '\n';
+        return false;
+    }
+    return true;
+}
+
 } // namespace cli

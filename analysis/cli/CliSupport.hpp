@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/program_options.hpp>
+
 namespace cli {
 
 inline constexpr int kExitOk = 0;
@@ -32,6 +34,11 @@ public:
 //! value count) folded into a single `--name=v1 .. vN` token, so that negative numbers are values.
 //! Throws UsageError when fewer than N values follow.
 std::vector<std::string> foldMultiValues(int argc, char** argv, const std::vector<std::pair<std::string, int>>& multi);
+
+//! Parses \p args against \p desc, collecting the positional arguments as a vector<string> under the
+//! name \p positional. Returns false (after printing \p desc) when --help was given.
+bool parseCommandLine(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
+                      const char* positional, boost::program_options::variables_map& vm);
 
 //! Parses exactly \p n whitespace-separated finite numbers of option \p name. Throws UsageError.
 std::vector<double> parseNumbers(const std::string& name, const std::string& text, std::size_t n);

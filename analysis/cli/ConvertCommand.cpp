@@ -27,17 +27,8 @@ int runConvert(int argc, char** argv) {
             ("walls-stl", po::value<std::string>(), "ASCII STL of the wall box (its bounding box is the box)")
             ("pair-columns", po::value<std::string>(), "explicit pair/gran/local column mapping (see the importer docs)")
             ("density", po::value<double>()->default_value(2650.0), "grain density [kg/m^3] when the atoms dump has no mass");
-        po::options_description all;
-        all.add(desc).add_options()("input", po::value<std::vector<std::string>>());
-        po::positional_options_description pos;
-        pos.add("input", -1);
         po::variables_map vm;
-        po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-        po::notify(vm);
-        if (vm.count("help")) {
-            std::cout << desc << '\n';
-            return kExitOk;
-        }
+        if (!parseCommandLine(args, desc, "input", vm)) return kExitOk;
         const auto in = vm.count("input") ? vm["input"].as<std::vector<std::string>>() : std::vector<std::string>{};
         if (in.empty() || in[0] != "liggghts")
             throw UsageError(in.empty() ? "no input format given (supported: liggghts)"

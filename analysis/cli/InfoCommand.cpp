@@ -17,17 +17,8 @@ int runInfo(int argc, char** argv) {
     return guarded("info", [&] {
         po::options_description desc("usage: fluidise info SNAPSHOT\nCounts, box, time and optional groups of a snapshot.\noptions");
         desc.add_options()("help,h", "this help");
-        po::options_description all;
-        all.add(desc).add_options()("snapshot", po::value<std::vector<std::string>>());
-        po::positional_options_description pos;
-        pos.add("snapshot", -1);
         po::variables_map vm;
-        po::store(po::command_line_parser(std::vector<std::string>(argv, argv + argc)).options(all).positional(pos).run(), vm);
-        po::notify(vm);
-        if (vm.count("help")) {
-            std::cout << desc << '\n';
-            return kExitOk;
-        }
+        if (!parseCommandLine(std::vector<std::string>(argv, argv + argc), desc, "snapshot", vm)) return kExitOk;
         if (!vm.count("snapshot") || vm["snapshot"].as<std::vector<std::string>>().size() != 1)
             throw UsageError("give exactly one SNAPSHOT");
         const std::string file = vm["snapshot"].as<std::vector<std::string>>().front();

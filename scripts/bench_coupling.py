@@ -37,7 +37,7 @@ for k, key in (("--grains", "grains"), ("--lbm-steps", "lbm_steps"), ("--young",
 L = P["lateral"]
 r_mean = 0.25 * (P["d_min"] + P["d_max"])
 fuzz = (P["d_max"] - P["d_min"]) / (P["d_max"] + P["d_min"])
-h_cloud = 3.0 * P["grains"] * (math.pi / 6) * (2 * r_mean) ** 3 / L ** 2
+h_cloud = 4.5 * P["grains"] * (math.pi / 6) * (2 * r_mean) ** 3 / L ** 2
 mat = O.materials.append(FrictMat(young=P["soft_young"], poisson=P["poisson"], frictionAngle=math.atan(P["mu"]),
                                   density=P["rho_s"]))
 walls = [O.bodies.append(utils.wall(0, axis=2, sense=1)), O.bodies.append(utils.wall(0, axis=0, sense=1)),

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Pressure-driven flow through a fixed (frozen) YADE packing against Ergun's equation (150, 1.75).
 
-usage: yade -n -x scripts/ergun_column.py [OUTDIR] [--quick]
+usage: yade -n -x scripts/ergun_column.py [OUTDIR] [--quick] [--models trt:0.56:nt,bgk:0.56:nt,...]
 
 A polydisperse bed is deposited by gravity in YADE (periodic laterally, floor wall), then frozen. The
 PSM fluid (periodic x, y; pressure inlet at the bottom, outlet at the top) is driven by several
@@ -40,7 +40,9 @@ P = dict(
     # compressible fluid, so a drop is kept to a few per cent of rho0 (at tau = 0.56 and dx = 0.13 mm a
     # hydraulic gradient of 1 over 10 mm would already be a density jump of ~2, i.e. meaningless)
     lattice_drho=(0.005, 0.01, 0.02),
-    models=(("trt", 0.56), ("trt", 0.8), ("bgk", 0.56), ("bgk", 0.8)),  # (collision, tau)
+    # (collision, tau, PSM solid operator: "nt" Eq. 28 default, "solid-eq" Eq. 33)
+    models=(("trt", 0.56, "nt"), ("trt", 0.8, "nt"), ("bgk", 0.56, "nt"), ("bgk", 0.8, "nt"),
+            ("trt", 0.56, "solid-eq"), ("trt", 0.8, "solid-eq")),
     steady_tol=2e-3,              # relative change of U over 200 LBM steps that counts as steady
     max_steps=12000,              # LBM steps per run at most
 )
@@ -114,7 +116,7 @@ def bed_properties(ids, z0, z1):
     return 1 - vs / (P["lateral"] ** 2 * (z1 - z0)), float((d ** 3).sum() / (d ** 2).sum())
 
 
-def run(ids, top, collision, tau, drho):
+def run(ids, top, collision, tau, op, drho):
     dx = P["d_min"] / P["cells_per_dmin"]
     L = P["lateral"]
     nz = int(math.ceil((top + P["clear"]) / dx))
@@ -125,7 +127,8 @@ def run(ids, top, collision, tau, drho):
     gradient = dp / (P["rho_f"] * 9.81 * bed_h)
     eng = fy.PsmEngine(O, domain=((0, 0, 0), (L, L, H)), fluid=dict(rho=P["rho_f"], nu=P["nu"]), resolution=dx,
                        bc=dict(x="periodic", y="periodic", z="pressure", inlet=dp, outlet=0.0),
-                       tau=tau, collision=collision, torque=False, bodies=ids, gravity=(0, 0, 0))
+                       tau=tau, collision=collision, solid_operator=op, torque=False, bodies=ids,
+                       gravity=(0, 0, 0))
     t0 = time.time()
     u_prev, u = None, None
     while eng.coupler.lbm_step < P["max_steps"]:
@@ -138,16 +141,19 @@ def run(ids, top, collision, tau, drho):
             break
         u_prev = u
     slope = -np.polyfit(z[inside], np.asarray(prof["pressure"])[inside], 1)[0]
-    return dict(collision=collision, tau=tau, drho=drho, gradient=gradient, dx=dx, lbm_steps=eng.coupler.lbm_step,
+    return dict(collision=collision, tau=tau, operator=op, drho=drho, gradient=gradient, dx=dx, lbm_steps=eng.coupler.lbm_step,
                 U=u, dpdz=slope, mach=eng.coupler.max_mach(), wall=time.time() - t0)
 
 
 def main():
     out = "results/ergun"
-    quick = False
-    for a in sys.argv[1:]:
+    models = P["models"]
+    argv = iter(sys.argv[1:])
+    for a in argv:
         if a == "--quick":
-            quick = True
+            models = P["models"][:1]
+        elif a == "--models":
+            models = [(m.split(":")[0], float(m.split(":")[1]), m.split(":")[2]) for m in next(argv).split(",")]
         else:
             out = a
     os.makedirs(out, exist_ok=True)
@@ -157,17 +163,16 @@ def main():
     mu = P["rho_f"] * P["nu"]
     print("[ergun] bed of %d grains, height %.2f mm, porosity %.4f (middle 60 %%), d32 %.3f mm"
           % (len(ids), bed_h * 1e3, n, d32 * 1e3), file=sys.stderr, flush=True)
-    models = P["models"][:1] if quick else P["models"]
     rows = []
-    for collision, tau in models:
+    for collision, tau, op in models:
         for drho in P["lattice_drho"]:
-            r = run(ids, top, collision, tau, drho)
+            r = run(ids, top, collision, tau, op, drho)
             U = r["U"]
             ergun = 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
             r.update(porosity=n, d32=d32, ergun_dpdz=ergun, error=(r["dpdz"] - ergun) / ergun,
                      re=U * d32 / (P["nu"] * (1 - n)))
             rows.append(r)
-            print("[ergun] %(collision)s tau %(tau).2f i %(gradient).3g (drho %(drho).3f): U %(U).4g m/s, -dp/dz %(dpdz).4g Pa/m vs "
+            print("[ergun] %(collision)s %(operator)s tau %(tau).2f i %(gradient).3g (drho %(drho).3f): U %(U).4g m/s, -dp/dz %(dpdz).4g Pa/m vs "
                   "Ergun %(ergun_dpdz).4g (%(error)+.1f %%), Re %(re).2f, %(lbm_steps)d steps, wall %(wall).0f s"
                   % dict(r, error=100 * r["error"]), file=sys.stderr, flush=True)
     tmp = os.path.join(out, "ergun_table.csv.tmp")
@@ -181,9 +186,9 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    for collision, tau in models:
-        rr = [r for r in rows if r["collision"] == collision and r["tau"] == tau]
-        ax.plot([r["U"] * 1e3 for r in rr], [r["dpdz"] for r in rr], "o-", label="%s tau %.2f" % (collision, tau))
+    for collision, tau, op in models:
+        rr = [r for r in rows if r["collision"] == collision and r["tau"] == tau and r["operator"] == op]
+        ax.plot([r["U"] * 1e3 for r in rr], [r["dpdz"] for r in rr], "o-", label="%s %s tau %.2f" % (collision, op, tau))
     umax = max(r["U"] for r in rows) * 1.1
     uu = np.linspace(0, umax, 50)
     ax.plot(uu * 1e3, 150 * mu * uu * (1 - n) ** 2 / (n ** 3 * d32 ** 2)
@@ -196,9 +201,9 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "ergun.png.tmp.png"), dpi=110)
     os.replace(os.path.join(out, "ergun.png.tmp.png"), os.path.join(out, "ergun.png"))
-    print("collision,tau,gradient,U_m_per_s,dpdz_Pa_per_m,ergun_Pa_per_m,error_pct,re,lbm_steps,wall_s")
+    print("collision,operator,tau,gradient,U_m_per_s,dpdz_Pa_per_m,ergun_Pa_per_m,error_pct,re,lbm_steps,wall_s")
     for r in rows:
-        print("%s,%.2f,%.4g,%.5g,%.5g,%.5g,%+.1f,%.2f,%d,%.0f" % (r["collision"], r["tau"], r["gradient"], r["U"], r["dpdz"],
+        print("%s,%s,%.2f,%.4g,%.5g,%.5g,%.5g,%+.1f,%.2f,%d,%.0f" % (r["collision"], r["operator"], r["tau"], r["gradient"], r["U"], r["dpdz"],
               r["ergun_dpdz"], 100 * r["error"], r["re"], r["lbm_steps"], r["wall"]))
 
 

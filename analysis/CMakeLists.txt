@@ -21,4 +21,5 @@ if(TARGET importers)
   add_executable(fluidise cli/main.cpp cli/AnalyseCommand.cpp cli/InfoCommand.cpp cli/ConvertCommand.cpp
                  cli/CliSupport.cpp)
   target_link_libraries(fluidise PRIVATE analysis importers Boost::program_options fluidise_warnings)
+  install(TARGETS fluidise RUNTIME DESTINATION bin) # `cmake --install build`: /usr/local/bin/fluidise
 endif()

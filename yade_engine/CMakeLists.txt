@@ -22,6 +22,7 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(FLUIDISE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "build-tree Python package root")
+set(FLUIDISE_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 pybind11_add_module(_fluidise NO_EXTRAS module.cpp) # NO_EXTRAS: no LTO (its lto-wrapper warns), no strip
 target_link_libraries(_fluidise PRIVATE yade_engine fluidise_warnings)
 set_target_properties(_fluidise PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLUIDISE_PYTHON_DIR}/fluidise)
@@ -34,7 +35,9 @@ foreach(src ${FLUIDISE_PY_SOURCES})
   configure_file(${src} ${FLUIDISE_PYTHON_DIR}/fluidise/${name} COPYONLY)
 endforeach()
 
-# `cmake --install build` puts the package where Debian's python3 (and so YADE) finds it.
-set(FLUIDISE_PYTHON_INSTALL_DIR ${Python_SITEARCH} CACHE PATH "where the fluidise Python package is installed")
+# `cmake --install build` puts the package where Debian's python3 (and so YADE) finds it: with the
+# default prefix /usr/local that is /usr/local/lib/python3.11/dist-packages (on Debian's sys.path).
+set(FLUIDISE_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+    CACHE STRING "where the fluidise Python package is installed, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS _fluidise LIBRARY DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)
 install(FILES ${FLUIDISE_PY_SOURCES} DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)

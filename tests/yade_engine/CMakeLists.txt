@@ -3,6 +3,14 @@ if(TARGET lbm)
   fluidise_add_gtest(coupler_tests SOURCES CouplerTest.cpp LIBS yade_engine LABELS "unit;coupling")
 endif()
 
+# `cmake --install` into a scratch prefix, then YADE's interpreter imports the installed package.
+if(TARGET _fluidise)
+  set(inst ${CMAKE_BINARY_DIR}/tests/install-check)
+  add_test(NAME install_python_package
+           COMMAND sh -c "rm -rf '${inst}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${inst}' >/dev/null && cd / && PYTHONPATH='${inst}/${FLUIDISE_PYTHON_INSTALL_DIR}' '${FLUIDISE_PYTHON_EXECUTABLE}' -c 'import fluidise, fluidise.yade, fluidise._fluidise as m; assert fluidise.__file__.startswith(\"${inst}\"); print(m.Coupler)' && test -x '${inst}/bin/fluidise'")
+  set_tests_properties(install_python_package PROPERTIES LABELS "coupling")
+endif()
+
 # Real YADE: each script asserts and exits non-zero on failure (`yade -n -x`).
 if(TARGET _fluidise)
   find_program(YADE_EXECUTABLE yade REQUIRED)

@@ -28,7 +28,7 @@ import fluidise.yade as fy  # noqa: E402
 P = dict(grains=3000, lbm_steps=2, young=7e10, poisson=0.3, rho_s=2650.0, mu=0.3,
          d_min=0.8e-3, d_max=1.2e-3, lateral=12e-3,      # grain sizes [m], square box side [m]
          cells_per_dmin=5, tau=0.56, rho_f=1000.0, nu=1e-6,
-         soft_young=7e7)                                  # deposition stiffness [Pa]
+         soft_young=7e6)                                  # deposition stiffness [Pa]
 argv = sys.argv[1:]
 for k, key in (("--grains", "grains"), ("--lbm-steps", "lbm_steps"), ("--young", "young")):
     if k in argv:
@@ -59,13 +59,22 @@ while O.time < 30 * fall:
         break
 print("[bench] deposited %d grains in %.0f s (%d steps)" % (len(ids), time.time() - t0, O.iter), file=sys.stderr)
 
-# stiffen to E and let the overlaps relax (the contacts are rebuilt with the new stiffness)
+# stiffen to E: the soft overlaps would store ~E/E_soft times too much energy and blow the bed apart,
+# so every grain shrinks by half the largest soft overlap before the contacts are rebuilt stiff; the
+# bed then settles by that much under gravity (a few micrometres) with damping.
+overlap = max([i.geom.penetrationDepth for i in O.interactions if i.isReal] or [0.0])
+for i in ids:
+    O.bodies[i].shape.radius -= 0.5 * overlap
 O.materials[mat].young = P["young"]
-for b in O.bodies:
-    b.material = O.materials[mat]
 O.interactions.clear()
 O.dt = 0.5 * utils.PWaveTimeStep()
-O.run(3000, True)
+for _ in range(40):
+    O.run(2000, True)
+    vmax = max(O.bodies[i].state.vel.norm() for i in ids)
+    if O.iter > 20000 and vmax < 1e-3:
+        break
+print("[bench] stiffened to E = %.3g Pa (grains shrunk by %.3g m), max speed %.2g m/s"
+      % (P["young"], 0.5 * overlap, vmax), file=sys.stderr, flush=True)
 top = max(O.bodies[i].state.pos[2] + O.bodies[i].shape.radius for i in ids)
 n_contacts = sum(1 for i in O.interactions if i.isReal)
 

@@ -149,17 +149,6 @@ void forcesOf(const DumpFrame& f, std::size_t row, const ColumnLayout& l, const 
     ft = sub(total, fn);
 }
 
-void addContact(snapshot::Contacts& c, std::int64_t a, std::int64_t b, const Vec3& point, const Vec3& n,
-                const Vec3& fn, const Vec3& ft, double mu) {
-    c.id1.push_back(a);
-    c.id2.push_back(b);
-    c.point.push_back(point);
-    c.normal.push_back(n);
-    c.forceNormal.push_back(fn);
-    c.forceTangential.push_back(ft);
-    c.friction.push_back(mu);
-}
-
 void readPairs(const std::string& path, const DumpFrame& f, const ColumnLayout& l, const snapshot::Particles& p,
                const std::unordered_map<std::int64_t, std::size_t>& index, double mu, snapshot::Contacts& c) {
     std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> seen;
@@ -191,7 +180,7 @@ void readPairs(const std::string& path, const DumpFrame& f, const ColumnLayout& 
         }
         Vec3 fn, ft;
         forcesOf(f, r, l, n, fn, ft);
-        addContact(c, a, b, point, n, fn, ft, mu);
+        c.add(a, b, point, n, fn, ft, mu);
     }
 }
 
@@ -214,7 +203,7 @@ void readWalls(const std::string& path, const DumpFrame& f, const ColumnLayout& 
         const Vec3 n = unit(d, len);
         Vec3 fn, ft;
         forcesOf(f, r, l, n, fn, ft);
-        addContact(c, a, snapshot::Contacts::kWallId, point, n, fn, ft, mu);
+        c.add(a, snapshot::Contacts::kWallId, point, n, fn, ft, mu);
     }
 }
 

@@ -48,6 +48,9 @@ struct Contacts {
 
     static constexpr std::int64_t kWallId = -1; //!< id2 of a particle-wall contact
     std::size_t size() const { return id1.size(); } //!< number of contacts (walls included)
+    //! Appends one contact to every array (fn, ft: the forces on id1).
+    void add(std::int64_t a, std::int64_t b, const Vec3& p, const Vec3& n, const Vec3& fn, const Vec3& ft, double mu);
+    void reserve(std::size_t m); //!< reserves m contacts in every array
 };
 
 //! Optional horizontal-slice profile of the pore fluid.

@@ -57,13 +57,7 @@ snapshot::Snapshot makePacking(int n) {
             }
     auto& c = s.contacts;
     const std::size_t M = 3 * N;
-    c.id1.reserve(M);
-    c.id2.reserve(M);
-    c.point.reserve(M);
-    c.normal.reserve(M);
-    c.forceNormal.reserve(M);
-    c.forceTangential.reserve(M);
-    c.friction.reserve(M);
+    c.reserve(M);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i)
@@ -83,13 +77,9 @@ snapshot::Snapshot makePacking(int n) {
                     for (int m = 0; m < 3; ++m) t[m] -= tn * nv[m];
                     const double tl = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
                     const double ft = kMu * fn * 0.5 * (1.0 + u(rng));
-                    c.id1.push_back(p.id[a]);
-                    c.id2.push_back(p.id[b]);
-                    c.point.push_back({xa[0] + 0.5 * d[0], xa[1] + 0.5 * d[1], xa[2] + 0.5 * d[2]});
-                    c.normal.push_back(nv);
-                    c.forceNormal.push_back({-fn * nv[0], -fn * nv[1], -fn * nv[2]});
-                    c.forceTangential.push_back({ft * t[0] / tl, ft * t[1] / tl, ft * t[2] / tl});
-                    c.friction.push_back(kMu);
+                    c.add(p.id[a], p.id[b], {xa[0] + 0.5 * d[0], xa[1] + 0.5 * d[1], xa[2] + 0.5 * d[2]}, nv,
+                          {-fn * nv[0], -fn * nv[1], -fn * nv[2]}, {ft * t[0] / tl, ft * t[1] / tl, ft * t[2] / tl},
+                          kMu);
                 }
     snapshot::Fluid f;
     for (int z = 0; z <= 200; ++z) {

@@ -29,14 +29,7 @@ inline int basisSize(Lattice l) { return l == Lattice::SC ? 1 : (l == Lattice::B
 //! Appends a contact (fn > 0 compressive along the centre line, tangential force ft on id1).
 inline void addContact(snapshot::Snapshot& s, std::int64_t id1, std::int64_t id2, const snapshot::Vec3& point,
                        const snapshot::Vec3& normal, double fn, const snapshot::Vec3& ft, double mu) {
-    auto& c = s.contacts;
-    c.id1.push_back(id1);
-    c.id2.push_back(id2);
-    c.point.push_back(point);
-    c.normal.push_back(normal);
-    c.forceNormal.push_back({-fn * normal[0], -fn * normal[1], -fn * normal[2]});
-    c.forceTangential.push_back(ft);
-    c.friction.push_back(mu);
+    s.contacts.add(id1, id2, point, normal, {-fn * normal[0], -fn * normal[1], -fn * normal[2]}, ft, mu);
 }
 
 inline void addParticle(snapshot::Snapshot& s, std::int64_t id, const snapshot::Vec3& x, double r) {

@@ -23,7 +23,8 @@ def sphere_ids(O):
     return [b.id for b in O.bodies if b is not None and isinstance(b.shape, Sphere)]
 
 
-def _gravity(O):
+def gravity_of(O):
+    """The gravity vector of the scene's NewtonIntegrator [m/s^2] (zero without one)."""
     for e in O.engines:
         if type(e).__name__ == "NewtonIntegrator":
             g = e.gravity
@@ -73,7 +74,7 @@ def gather(O, box=None):
             rows.append((b, -1, cp, neg(N), FN, FS, mu))
     m = len(rows)
     arrays = dict(
-        time=O.time, step=O.iter, gravity=_gravity(O),
+        time=O.time, step=O.iter, gravity=gravity_of(O),
         id=np.asarray(ids, dtype=np.int64), position=pos, radius=rad, velocity=vel,
         angular_velocity=angvel, mass=mass,
         id1=np.fromiter((r[0] for r in rows), dtype=np.int64, count=m),

@@ -26,16 +26,9 @@ import numpy as np
 
 from . import _fluidise
 from .progress import Progress
-from .snapshot import sphere_ids, write_snapshot  # noqa: F401  (re-exported)
+from .snapshot import gravity_of, sphere_ids, write_snapshot  # noqa: F401  (write_snapshot re-exported)
 
 _counter = itertools.count()
-
-
-def _gravity_of(O):
-    for e in O.engines:
-        if type(e).__name__ == "NewtonIntegrator":
-            return tuple(e.gravity[k] for k in range(3))
-    return (0.0, 0.0, 0.0)
 
 
 class PsmEngine:
@@ -72,7 +65,7 @@ class PsmEngine:
         p.boundary = [bc["x"], bc["y"], bc["z"]]
         p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])
         p.body_acceleration = tuple(map(float, bc["body_acceleration"]))
-        p.gravity = tuple(map(float, gravity)) if gravity is not None else _gravity_of(O)
+        p.gravity = tuple(map(float, gravity)) if gravity is not None else gravity_of(O)
         self.params = p
         self.coupler = _fluidise.Coupler(p)
         self.torque = bool(torque)

@@ -81,6 +81,28 @@ void LbmSolver::setParticles(std::size_t n, const Real* pos, const Real* vel, co
   remap();
 }
 
+std::vector<Real> LbmSolver::particleWeights(int zBegin, int zEnd) const {
+  const Grid& g = grid();
+  const std::size_t N = g.cells(), np = particles_.size();
+  std::vector<Real> w(np, 0.0);
+  const PsmSlots& psm = fields_.psm();
+  zBegin = std::max(0, zBegin);
+  zEnd = std::min(g.nz, zEnd);
+  for (int z = zBegin; z < zEnd; ++z)
+    for (std::size_t n = g.index(0, 0, z), end = n + std::size_t(g.nx) * g.ny; n < end; ++n) {
+      const int k = psm.nOverlap[n];
+      if (k == 0) continue;
+      Real b = 0;
+      for (int s = 0; s < k; ++s) b += psm.B[s * N + n];
+      const Real scale = b > 1 ? 1 / b : 1;
+      for (int s = 0; s < k; ++s) {
+        const std::int32_t p = psm.pid[s * N + n];
+        if (p >= 0 && std::size_t(p) < np) w[p] += psm.B[s * N + n] * scale;
+      }
+    }
+  return w;
+}
+
 void LbmSolver::setFixedSolid(std::vector<Real> eps) {
   if (!eps.empty() && eps.size() != fields_.cells())
     throw std::invalid_argument("lbm::LbmSolver::setFixedSolid: need one value per cell");
@@ -157,6 +179,15 @@ void LbmSolver::setBodyForce(const Vec3& F) {
   if (!F.allFinite()) throw std::invalid_argument("lbm::LbmSolver::setBodyForce: non-finite force");
   for (int a = 0; a < 3; ++a) params_.bodyForce[a] = F[a];
   macroValid_ = false;
+}
+
+void LbmSolver::setBodyForce(const Vec3& F, int zBegin, int zEnd) {
+  if (zBegin < 0 || zEnd < zBegin)
+    throw std::invalid_argument("lbm::LbmSolver::setBodyForce: layer range [" + std::to_string(zBegin) + ", " +
+                                std::to_string(zEnd) + ") is empty-reversed or negative");
+  setBodyForce(F);
+  params_.bodyForceLayers[0] = zBegin;
+  params_.bodyForceLayers[1] = zEnd;
 }
 
 void LbmSolver::ensureMacroscopic() {

@@ -78,6 +78,11 @@ public:
   const std::vector<Real>& particleForces() const { return forces_; }
   //! Torque on each particle (3 n); zeros when params.computeTorque is false.
   const std::vector<Real>& particleTorques() const { return torques_; }
+  //! Per particle (setParticles order), the sum of its renormalised PSM weights B over the cells of the
+  //! layers z in [zBegin, zEnd), from the last mapping: the volume (in cells) the collision treats as that
+  //! particle's solid there. A cell's fluid takes (1 - sum B) of a body force, the rest is not applied;
+  //! a coupler that must conserve the momentum of a body force hands F times this volume to the particle.
+  std::vector<Real> particleWeights(int zBegin, int zEnd) const;
   //! Total force on the fixed solid cells after the last step.
   Vec3 fixedSolidForce() const { return fixedForce_; }
 
@@ -85,6 +90,9 @@ public:
   void setFaceDensity(Face face, Real rho);
   void setFaceVelocity(Face face, const Vec3& u);
   void setBodyForce(const Vec3& F);
+  //! Body force F on the cell layers z in [zBegin, zEnd) only (zero elsewhere); throws if zBegin < 0
+  //! or zEnd < zBegin. setBodyForce(F) alone leaves the layer range unchanged (all layers by default).
+  void setBodyForce(const Vec3& F, int zBegin, int zEnd);
   //! Skip (false) or compute the torque sum from the next step on.
   void setComputeTorque(bool on) { params_.computeTorque = on; }
 

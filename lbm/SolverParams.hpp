@@ -27,6 +27,7 @@ struct SolverParams {
 
   std::array<FaceBoundary, 6> faces{};                   //!< indexed by int(Face); default all periodic
   Real bodyForce[3] = {0, 0, 0};                         //!< Guo body force density F (force per volume) on the fluid
+  int bodyForceLayers[2] = {0, 1 << 30};                 //!< F acts on the cell layers z in [first, second); elsewhere 0
   Real rho0 = 1;                                         //!< reference density: initial state, excess pressure cs^2 (rho - rho0)
 
   Real machWarn = 0.1;   //!< warn (once per solver, to stderr) when u_max / c_s exceeds this
@@ -40,6 +41,7 @@ struct SolverParams {
 
   //! Throws std::invalid_argument naming the offending field: grid >= 1 cell per axis, tau <= 1/2,
   //! magic <= 0, subSamples outside [1, 64], mismatched periodic faces, non-positive rho0 or face density,
+  //! negative or reversed bodyForceLayers,
   //! machWarn > machLimit.
   void validate() const;
 };

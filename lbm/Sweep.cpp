@@ -20,11 +20,17 @@ inline int neighbour(int s, int n, bool periodic) {
 
 } // namespace
 
-SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& loads) {
-  const Grid& g = *in.grid;
+SweepResult streamCollide(const SweepInput& forced, std::vector<std::vector<Real>>& loads) {
+  // Layers outside params.bodyForceLayers are swept with a copy of the parameters whose force is zero.
+  SolverParams unforcedParams = *forced.params;
+  for (Real& F : unforcedParams.bodyForce) F = 0;
+  SweepInput unforced = forced;
+  unforced.params = &unforcedParams;
+  const int* layers = forced.params->bodyForceLayers;
+  const Grid& g = *forced.grid;
   const std::size_t N = g.cells();
   const int nx = g.nx, rows = g.ny * g.nz;
-  const std::size_t nLoad = 6 * (in.particles->size() + 1);
+  const std::size_t nLoad = 6 * (forced.particles->size() + 1);
   loads.resize(omp_get_max_threads());
   for (std::vector<Real>& L : loads) L.assign(nLoad, 0.0); // also threads that will not run this sweep
   Real maxU2 = 0;
@@ -40,6 +46,7 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
 #pragma omp for schedule(static)
     for (int row = 0; row < rows; ++row) {
       const int y = row % g.ny, z = row / g.ny;
+      const SweepInput& in = (z >= layers[0] && z < layers[1]) ? forced : unforced;
       bool interior = nx >= 3;
       for (int i = 0; i < Q && interior; ++i) {
         const int ys = neighbour(y - c[i][1], g.ny, in.periodic[1]);
@@ -78,9 +85,11 @@ void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>
   const std::size_t N = g.cells();
   rho.resize(N);
   u.resize(3 * N);
-  const Real* F = in.params->bodyForce;
+  const Real zero[3] = {0, 0, 0};
+  const int* layers = in.params->bodyForceLayers;
 #pragma omp parallel for schedule(static) if (N >= kParallelMinCells)
-  for (int z = 0; z < g.nz; ++z)
+  for (int z = 0; z < g.nz; ++z) {
+    const Real* F = (z >= layers[0] && z < layers[1]) ? in.params->bodyForce : zero;
     for (int y = 0; y < g.ny; ++y)
       for (int x = 0; x < g.nx; ++x) {
         const std::size_t n = g.index(x, y, z);
@@ -93,6 +102,7 @@ void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>
         u[N + n] = (jy + 0.5 * F[1]) / r;
         u[2 * N + n] = (jz + 0.5 * F[2]) / r;
       }
+  }
 }
 
 } // namespace lbm::detail

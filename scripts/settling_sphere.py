@@ -83,7 +83,7 @@ def run_case(name, cells):
     t_est = P["z0"] / (0.8 * u_inf)
     last_print = 0.0
     while True:
-        O.run(eng.n_sub, True)
+        eng.advance(1)
         z, w = st.pos[2], -st.vel[2]
         traj.append((O.time, z, w))
         if z - P["d"] / 2 < P["stop_gap"] * P["d"] or O.time > 3 * t_est:

@@ -2,6 +2,7 @@
 #include "yade_engine/Coupler.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -66,6 +67,8 @@ struct Coupler::Impl {
     std::vector<double> forces, torques;        // SI
     bool warnedSmall = false;
     CouplerTimings timings;
+    double seepageG = 0, seepageBottom = 0, seepageTop = 0; // SI; bounds snapped to cell faces
+    int seepageLayers[2] = {0, 0};                           // the forced cell layers [first, second)
 
     static lbm::SolverParams solverParams(const CouplerParams& p, const lbm::Units& u) {
         lbm::SolverParams s;
@@ -196,11 +199,16 @@ void Coupler::step(std::size_t n, const double* position, const double* velocity
     d.torques.assign(3 * n, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
         const double r = radius[k];
-        const double buoyantMass = d.p.rhoF * 4.0 / 3.0 * kPi * r * r * r; // rho_f V_p
+        const double volume = 4.0 / 3.0 * kPi * r * r * r;
         for (int a = 0; a < 3; ++a) {
-            d.forces[3 * k + a] = d.units.forceToSI(fl[3 * k + a]) - buoyantMass * d.p.gravity[a];
+            d.forces[3 * k + a] = d.units.forceToSI(fl[3 * k + a]) - d.p.rhoF * volume * d.p.gravity[a];
             if (d.p.torque) d.torques[3 * k + a] = d.units.torqueToSI(tl[3 * k + a]);
         }
+    }
+    if (d.seepageG != 0) { // the share of the body force the lattice gives to no fluid: onto the grains
+        const std::vector<double> w = d.solver.particleWeights(d.seepageLayers[0], d.seepageLayers[1]);
+        const double cell = d.p.dx * d.p.dx * d.p.dx;
+        for (std::size_t k = 0; k < n; ++k) d.forces[3 * k + 2] += d.seepageG * w[k] * cell;
     }
     d.timings.mapping += seconds(t0, t1);
     d.timings.lbm += seconds(t1, t2);
@@ -224,6 +232,33 @@ void Coupler::setPressures(double inlet, double outlet) {
     d.solver.setFaceDensity(lbm::Face::ZMax, d.units.densityForPressure(outlet));
 }
 
+void Coupler::setSeepage(double gradient, double zBottom, double zTop) {
+    Impl& d = *impl_;
+    if (!std::isfinite(gradient) || !std::isfinite(zBottom) || !std::isfinite(zTop) || zTop < zBottom) {
+        std::ostringstream m;
+        m << "Coupler::setSeepage: need a finite gradient and z_bottom <= z_top, got G = " << gradient
+          << " Pa/m over [" << zBottom << ", " << zTop << "] m";
+        throw std::invalid_argument(m.str());
+    }
+    const int nz = d.solver.grid().nz;
+    // layers whose centre boxMin + (k + 1/2) dx lies in [zBottom, zTop)
+    const auto layer = [&](double z) {
+        const double k = std::ceil((z - d.p.boxMin[2]) / d.p.dx - 0.5);
+        return int(std::min<double>(nz, std::max(0.0, k)));
+    };
+    const int k0 = layer(zBottom), k1 = std::max(k0, layer(zTop));
+    d.solver.setBodyForce(lbm::Vec3(0, 0, d.units.forceDensityToLattice(gradient)), k0, k1);
+    d.seepageG = gradient;
+    d.seepageLayers[0] = k0;
+    d.seepageLayers[1] = k1;
+    d.seepageBottom = d.p.boxMin[2] + k0 * d.p.dx;
+    d.seepageTop = d.p.boxMin[2] + k1 * d.p.dx;
+}
+
+std::array<double, 3> Coupler::seepage() const {
+    return {impl_->seepageG, impl_->seepageBottom, impl_->seepageTop};
+}
+
 double Coupler::maxMach() const { return impl_->solver.mach(); }
 double Coupler::time() const { return double(impl_->solver.stepCount()) * dtLbm(); }
 std::int64_t Coupler::lbmStep() const { return std::int64_t(impl_->solver.stepCount()); }
@@ -239,8 +274,10 @@ snapshot::Fluid Coupler::fluidProfile() const {
     f.dx = d.p.dx;
     f.dt = dtLbm();
     for (std::size_t k = 0; k < s.z.size(); ++k) {
-        f.profileZ.push_back(d.p.boxMin[2] + d.units.lengthToSI(s.z[k]));
-        f.pressure.push_back(d.units.pressureToSI(s.pressure[k]));
+        const double z = d.p.boxMin[2] + d.units.lengthToSI(s.z[k]);
+        const double zc = std::min(d.seepageTop, std::max(d.seepageBottom, z));
+        f.profileZ.push_back(z);
+        f.pressure.push_back(d.units.pressureToSI(s.pressure[k]) + d.seepageG * (d.seepageTop - zc));
         f.dischargeVelocity.push_back(d.units.velocityToSI(s.superficialVelocity[k]));
     }
     return f;

@@ -77,6 +77,22 @@ public:
     const std::vector<double>& torques() const; //!< (n,3) hydrodynamic torque [N m] (zeros if torque off)
 
     void setPressures(double inlet, double outlet); //!< excess pressures [Pa] at the z faces
+
+    //! Upward seepage as a mean excess-pressure gradient G = -dp/dz [Pa/m] (rho_f g i for a hydraulic
+    //! gradient i) over the cell layers whose centres lie in [zBottom, zTop) [m]. The lattice cannot carry
+    //! such a pressure drop (it would be a density jump of order 1), so the fluid there is driven by the
+    //! body force density G instead and the lattice carries only the deviations from the mean gradient.
+    //! The mean-gradient force on the grains, V_p G for a grain inside the layers, is added to their
+    //! lattice force as G times the volume the PSM collision treats as their solid in those layers (the sum
+    //! of their weights B, lbm::LbmSolver::particleWeights): the fluid takes (1 - B) G per cell, so the
+    //! total input is exactly G times the forced volume, as for a true pressure drop (with B < eps, the
+    //! tau-dependent weighting, V_p G overcounts it by G sum(eps - B): 17 % of V_p G for an 8-cell sphere at tau 0.8, measured).
+    //! fluidProfile() reports the excess pressure p_lattice + G (z_top - z) inside
+    //! the layers (+ G (z_top - z_bottom) below them). Replaces CouplerParams::bodyAcceleration.
+    //! Throws if zTop < zBottom or G is not finite.
+    void setSeepage(double gradient, double zBottom, double zTop);
+    //! The seepage in force: {G [Pa/m], z_bottom, z_top} with the bounds snapped to the cell layers.
+    std::array<double, 3> seepage() const;
     double maxMach() const;                     //!< u_max / c_s on the lattice after the last step
     double time() const;                        //!< simulated fluid time [s]
     std::int64_t lbmStep() const;               //!< LBM steps done

@@ -137,6 +137,9 @@ PYBIND11_MODULE(_fluidise, m) {
         .def("forces", [](const Coupler& c) { return asRows(c.forces()); })
         .def("torques", [](const Coupler& c) { return asRows(c.torques()); })
         .def("set_pressures", &Coupler::setPressures, py::arg("inlet"), py::arg("outlet"))
+        .def("set_seepage", &Coupler::setSeepage, py::arg("gradient"), py::arg("z_bottom"), py::arg("z_top"),
+             "mean upward excess-pressure gradient [Pa/m] over [z_bottom, z_top) [m] (see Coupler.hpp)")
+        .def("seepage", &Coupler::seepage, "(G [Pa/m], z_bottom, z_top) with the bounds on cell faces")
         .def("max_mach", &Coupler::maxMach)
         .def("timings",
              [](const Coupler& c) {

@@ -35,6 +35,34 @@ TEST(Conservation, MassToRoundOffInClosedPeriodicBox) {
   EXPECT_NEAR(mass() / m0, 1.0, 1e-13);
 }
 
+TEST(Conservation, BodyForceActsOnItsLayersOnly) {
+  // Fully periodic box of fluid, force F on layers [5, 12) of 20: Guo's scheme adds exactly F per forced
+  // cell and step, so after n steps the z momentum is n F nx ny 7 (round-off: 1e-12 relative), and the
+  // fluid outside the range is only dragged along by viscosity (its momentum is what diffused out).
+  SolverParams p;
+  p.nx = p.ny = 6;
+  p.nz = 20;
+  p.tau = 0.7;
+  p.bodyForce[2] = 1e-5;
+  LbmSolver s(p);
+  s.setBodyForce(Vec3(0, 0, 1e-5), 5, 12);
+  const int n = 40;
+  s.run(n);
+  const std::size_t N = s.grid().cells();
+  long double jz = 0;
+  for (int i = 0; i < d3q19::Q; ++i)
+    for (std::size_t k = 0; k < N; ++k) jz += s.populations()[i * N + k] * d3q19::c[i][2];
+  EXPECT_NEAR(double(jz) / (n * 1e-5 * p.nx * p.ny * 7), 1.0, 1e-12);
+  // Reference: the same force on all 20 layers gives 20/7 of that momentum.
+  LbmSolver all(p);
+  all.run(n);
+  long double jzAll = 0;
+  for (int i = 0; i < d3q19::Q; ++i)
+    for (std::size_t k = 0; k < N; ++k) jzAll += all.populations()[i * N + k] * d3q19::c[i][2];
+  EXPECT_NEAR(double(jzAll) / (n * 1e-5 * p.nx * p.ny * 20), 1.0, 1e-12);
+  EXPECT_THROW(s.setBodyForce(Vec3(0, 0, 1e-5), 8, 3), std::invalid_argument);
+}
+
 TEST(Conservation, CheckpointRestartIsBitIdentical) {
   // Reference: the uninterrupted run. Tolerance 0: the sweep is deterministic for a fixed thread count.
   SolverParams p;

@@ -157,3 +157,34 @@ TEST(Coupler, FluidProfileIsInSI) {
     EXPECT_DOUBLE_EQ(f.dt, c.dtLbm());
     EXPECT_GT(f.pressure.front(), f.pressure.back());
 }
+
+TEST(Coupler, SeepageMomentumBalanceInsideAndAboveTheForcedLayers) {
+    // Reference: momentum balance. Fully periodic column (16 x 16 x 24 cells of 0.5 mm, no walls), a fixed
+    // sphere, seepage G over the lowest 6 mm. The only momentum input is G on the fluid of the forced
+    // layers, plus V_p G on a sphere whose centre lies in them; the sphere is the only sink. At steady
+    // state its force is therefore G A H (A H = volume of the forced layers) whether the sphere sits inside
+    // the layers (lattice share G (A H - sum B) + G sum B) or above them (lattice share G A H, nothing
+    // added). Tolerance 1e-3: the unconverged tail after 2500 steps (relaxation ~230 steps, e^-10) and
+    // the Mach 0.1 compressibility of the transient.
+    CouplerParams p = periodicBox();
+    p.boxMax = {0.008, 0.008, 0.012};
+    p.gravity = {0, 0, 0};
+    const double G = 0.1, A = 0.008 * 0.008, H = 0.006; // Pa/m; lattice velocity ~0.015
+    for (const double zc : {0.003, 0.009}) {
+        Coupler c(p);
+        c.setSeepage(G, 0.0, H);
+        EXPECT_DOUBLE_EQ(c.seepage()[2], H);
+        OneSphere s;
+        s.pos[2] = zc;
+        c.step(1, s.pos, s.vel, s.ang, &s.radius, 2500);
+        EXPECT_NEAR(c.forces()[2] / (G * A * H), 1.0, 1e-3) << "sphere at z = " << zc;
+        EXPECT_NEAR(c.forces()[0] / (G * A * H), 0.0, 1e-6);
+        // Excess pressure: the whole drop G H appears between the bottom and the top slice (periodic
+        // lattice pressure); 2 %: the lattice pressure differs between the two end slices by its small
+        // gradient over one cell.
+        const snapshot::Fluid f = c.fluidProfile();
+        EXPECT_NEAR((f.pressure.front() - f.pressure.back()) / (G * H), 1.0, 0.02);
+    }
+    Coupler c(p);
+    EXPECT_THROW(c.setSeepage(G, 0.006, 0.001), std::invalid_argument);
+}

@@ -150,6 +150,16 @@ class PsmEngine:
         self.O.engines = engines[:idx] + [r] + engines[idx:]
         return r
 
+    def advance(self, lbm_steps=1):
+        """Run ``lbm_steps`` x n_sub DEM iterations synchronously with ``O.step()``. (In YADE 2023.02a
+        each ``O.run(n, True)`` call costs ~40 ms of thread hand-off, ``O.step()`` ~2 us: a loop of
+        short ``O.run`` calls would be dominated by that.)"""
+        if self.n_sub is None:
+            raise RuntimeError("PsmEngine.advance: attach() (or add runner()) first")
+        step = self.O.step
+        for _ in range(lbm_steps * self.n_sub):
+            step()
+
     def run(self, duration, stage="run", every=5.0, until=None):
         """Advance the coupled scene by ``duration`` simulated seconds (whole LBM steps), printing
         progress on stderr (stage, step, simulated time, wall time, estimated time left) every ``every``
@@ -161,7 +171,7 @@ class PsmEngine:
         prog.start_stage(stage)
         total = max(1, int(round(duration / self.dt_lbm)))
         for k in range(total):
-            self.O.run(self.n_sub, True)
+            self.advance(1)
             prog.update(self.O.iter, self.O.time, done=k + 1, total=total,
                         extra="Ma=%.3g" % self.coupler.max_mach())
             if until is not None and until():

@@ -81,6 +81,7 @@ struct Coupler::Impl {
         s.weighting = weightingOf(p.weighting);
         s.solidOperator = solidOperatorOf(p.solidOperator);
         s.computeTorque = p.torque;
+        s.subSamples = p.subSamples;
         for (int a = 0; a < 3; ++a) {
             lbm::FaceBoundary lo, hi;
             switch (p.boundary[a]) {

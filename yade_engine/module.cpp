@@ -126,7 +126,8 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("outlet_pressure", &CouplerParams::outletPressure)
         .def_readwrite("gravity", &CouplerParams::gravity)
         .def_readwrite("body_acceleration", &CouplerParams::bodyAcceleration)
-        .def_readwrite("torque", &CouplerParams::torque);
+        .def_readwrite("torque", &CouplerParams::torque)
+        .def_readwrite("sub_samples", &CouplerParams::subSamples);
     py::class_<Coupler>(m, "Coupler", "PSM lattice-Boltzmann fluid: sphere arrays in, forces and torques out (SI)")
         .def(py::init<const CouplerParams&>())
         .def_property_readonly("dt_lbm", &Coupler::dtLbm)

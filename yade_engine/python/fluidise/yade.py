@@ -45,11 +45,13 @@ class PsmEngine:
       solid_operator  "nt" (Eq. 28 of Owen et al. 2011, the seed paper's form) or "solid-eq" (Eq. 33,
                   the most accurate drag: Zick & Homsy -0.4 % vs -3.8 % at 16 cells per d) or "superposition"
       torque      compute hydrodynamic torques (switch off when rotations are blocked)
+      sub_samples sphere mapping: s x s sample columns per cell (12: volume error 5e-4; 8: 1.1e-3, half the cost)
       bodies      ids to couple (default: every dynamic sphere)
     """
 
     def __init__(self, O, domain, fluid=None, resolution=None, bc=None, tau=0.56, collision="trt",
-                 weighting="tau", solid_operator="nt", torque=True, bodies=None, gravity=None, progress=None):
+                 weighting="tau", solid_operator="nt", torque=True, bodies=None, gravity=None, progress=None,
+                 sub_samples=12):
         if resolution is None or resolution <= 0:
             raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
         fluid = {**dict(rho=1000.0, nu=1e-6), **(fluid or {})}
@@ -62,6 +64,7 @@ class PsmEngine:
         p.dx = float(resolution)
         p.rho_f, p.nu_f, p.tau = float(fluid["rho"]), float(fluid["nu"]), float(tau)
         p.collision, p.weighting, p.solid_operator, p.torque = collision, weighting, solid_operator, bool(torque)
+        p.sub_samples = int(sub_samples)
         p.boundary = [bc["x"], bc["y"], bc["z"]]
         p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])
         p.body_acceleration = tuple(map(float, bc["body_acceleration"]))
@@ -77,6 +80,30 @@ class PsmEngine:
         self.progress = progress
         self.name = "_fluidise_engine_%d" % next(_counter)
         self.timings = dict(gather=0.0, coupler=0.0, scatter=0.0, exchanges=0)  # wall seconds
+        self._seepage = None  # (G [Pa/m], z_bottom [m], z_top [m] or None = follow the bed top)
+
+    # -- seepage -----------------------------------------------------------------------------------
+    def set_seepage(self, gradient, z_bottom, z_top=None):
+        """Impose upward seepage: a mean excess-pressure gradient ``gradient`` = -dp/dz [Pa/m] (rho_f g i
+        for a hydraulic gradient i) between ``z_bottom`` and ``z_top`` [m]. With ``z_top=None`` the top
+        follows the bed at every exchange (the 99.5th percentile of the coupled grains' tops z + r, so a
+        few grains thrown above the surface do not stretch it): the gradient then acts over the current
+        bed height. The lattice carries only the deviations from the mean gradient (see
+        ``Coupler::setSeepage``); snapshots get the full excess pressure. ``gradient=0`` removes it."""
+        self._seepage = (float(gradient), float(z_bottom), None if z_top is None else float(z_top))
+        self._apply_seepage(self.gather()[0] if z_top is None else None)
+
+    def bed_top(self, pos=None):
+        """Top of the coupled bed [m]: the 99.5th percentile of z + r over the coupled grains."""
+        if pos is None:
+            pos = self.gather()[0]
+        return float(np.quantile(pos[:, 2] + self.radius, 0.995)) if len(self.radius) else 0.0
+
+    def _apply_seepage(self, pos):
+        G, z0, z1 = self._seepage
+        if z1 is None:
+            z1 = max(z0, self.bed_top(pos))
+        self.coupler.set_seepage(G, z0, z1)
 
     # -- geometry ------------------------------------------------------------------------------
     def box(self):
@@ -111,6 +138,8 @@ class PsmEngine:
         """One coupled cycle: gather, advance the fluid ``lbm_steps`` LBM steps, scatter the loads."""
         t0 = time.perf_counter()
         pos, vel, ang = self.gather()
+        if self._seepage is not None and self._seepage[2] is None:
+            self._apply_seepage(pos)
         t1 = time.perf_counter()
         self.coupler.step(pos, vel, ang, self.radius, lbm_steps)
         t2 = time.perf_counter()

@@ -1,0 +1,278 @@
+# SPDX-License-Identifier: MIT
+"""Figures (PNG, in the seed paper's form) and the summary (JSON + text) of a fluidisation-column run.
+
+Input: the ``fluidise analyse --critical`` JSON of the series (hydrostatic snapshot first) and the run's
+metadata (stage rows with i_o and discharge velocity, Terzaghi's i_cr, porosity). Usable on its own:
+``/usr/bin/python3 -m fluidise.column_report RUN_DIR`` redraws the figures from RUN_DIR/series.json and
+RUN_DIR/checkpoint/meta.json.
+"""
+import json
+import os
+import sys
+
+
+def _layer_series(series, key):
+    """values[l][s] of a layer key (sigma_zz for key 'sigma_zz'), None where undefined."""
+    snaps = series["snapshots"]
+    n_l = len(snaps[0]["layers"])
+    out = []
+    for l in range(n_l):
+        row = []
+        for s in snaps:
+            lay = s["layers"][l]
+            v = lay["sigma"]["zz"] if key == "sigma_zz" and lay.get("sigma") else lay.get(key)
+            row.append(v)
+        out.append(row)
+    return out
+
+
+def _bed_series(series, key):
+    return [(s["bed"]["sigma"]["zz"] if key == "sigma_zz" else s["bed"].get(key)) for s in series["snapshots"]]
+
+
+def sigma_ratio(series):
+    """sigma'_zz / sigma'_zz0 per layer and stage (reference = first snapshot)."""
+    sz = _layer_series(series, "sigma_zz")
+    return [[(v / row[0] if (v is not None and row[0]) else None) for v in row] for row in sz]
+
+
+def onset(series, meta):
+    """Measured onset. i_cr: the zero of a least-squares line through the bed's sigma'_zz/sigma'_zz0
+    against i_o over the stages before the bed fails (stage 1 up to the stage of the lowest ratio;
+    Terzaghi's picture is 1 - i_o/i_cr); ``stage``, the onset state, is that lowest-ratio stage (the
+    last one before the bed lifts: interpolating across the failure would mix two different states). Also
+    the crossing of sigma'/sigma'0 = 0.05 found by ``fluidise analyse --critical`` (None if a bed pressed
+    against the top sieve never gets there)."""
+    rows = meta["rows"]
+    i_o = [r["i_o_target"] for r in rows]
+    bed = _bed_series(series, "sigma_zz")
+    ratio = [b / bed[0] if bed[0] else None for b in bed]
+    valid = [k for k in range(1, len(ratio)) if ratio[k] is not None]
+    fit = None
+    if valid:
+        k_min = min(valid, key=lambda k: ratio[k])
+        pts = [(i_o[k], ratio[k]) for k in range(1, k_min + 1) if ratio[k] is not None and ratio[k] < 0.95]
+        if len(pts) >= 2:
+            n = len(pts)
+            mx = sum(p[0] for p in pts) / n
+            my = sum(p[1] for p in pts) / n
+            sxx = sum((p[0] - mx) ** 2 for p in pts)
+            slope = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else 0.0
+            if slope < 0:
+                fit = mx - my / slope
+    c = series.get("critical", {}).get("bed", {}).get("sigma_ratio")
+    return dict(i_cr=fit, stage=k_min if valid else None, i_cr_sigma5=c["i_hyd"] if c else None,
+                R_crossing=(series.get("critical", {}).get("bed", {}).get("R") or {}).get("i_hyd"))
+
+
+def summary(series, meta, paper):
+    on = onset(series, meta)
+    s = on["stage"]
+    layers = []
+    for key in ("R", "Ms", "Z", "Z50", "B_R", "Sc"):
+        vals = _layer_series(series, key)
+        for l, row in enumerate(vals):
+            if len(layers) <= l:
+                layers.append({"layer": l + 1})
+            layers[l][key + "_rest"] = row[0]
+            layers[l][key + "_onset"] = row[s] if s is not None else None
+    bed = {k + "_onset": (_bed_series(series, k)[s] if s is not None else None)
+           for k in ("R", "Ms", "Z", "Z50", "B_R", "Sc")}
+    bed.update({k + "_rest": _bed_series(series, k)[0] for k in ("R", "Ms", "Z", "Z50", "Sc")})
+    bed["S2_rest"] = series["snapshots"][0]["bed"].get("S2")
+    return dict(
+        preset=meta["params"].get("preset"), n_grains=len(meta["ids"]), porosity=meta["porosity"],
+        bed_height_m=meta["bed_height"], Gs=meta["Gs"], i_cr_terzaghi=meta["i_cr_terzaghi"],
+        i_cr_measured=on["i_cr"], i_cr_sigma5=on["i_cr_sigma5"], i_hyd_R_below_1=on["R_crossing"],
+        onset_stage=meta["rows"][s]["stage"] if s is not None else None,
+        onset_i_o=meta["rows"][s]["i_o_target"] if s is not None else None,
+        i_cr_ratio=(on["i_cr"] / meta["i_cr_terzaghi"]) if on["i_cr"] else None,
+        stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], steady=r["steady"],
+                     time_s=r["stage_time"], bed_top_m=r["bed_top"]) for r in meta["rows"]],
+        bed=bed, layers=layers, paper=paper)
+
+
+def _fmt(v, f="%.3f"):
+    return "-" if v is None else f % v
+
+
+def summary_text(sm):
+    p = sm["paper"]
+    lines = [
+        "fluidisation column (%s preset): %d grains, porosity %.4f, Gs %.2f, bed %.2f mm"
+        % (sm["preset"], sm["n_grains"], sm["porosity"], sm["Gs"], sm["bed_height_m"] * 1e3),
+        "",
+        "%-38s %10s   %s" % ("", "this run", "seed paper"),
+        "%-38s %10s   %.3f (experiment %.3f)" % ("critical gradient i_cr (sigma'/sigma'0 -> 0)",
+                                               _fmt(sm["i_cr_measured"]), p["i_cr"], p["i_cr_experiment"]),
+        "%-38s %10s" % ("i_o where the bed's sigma'/sigma'0 < 5 %", _fmt(sm["i_cr_sigma5"])),
+        "%-38s %10s" % ("i_o where the bed's R falls below 1", _fmt(sm["i_hyd_R_below_1"])),
+        "%-38s %10s" % ("Terzaghi i_cr = (Gs - 1)(1 - n)", _fmt(sm["i_cr_terzaghi"])),
+        "%-38s %10s   %.3f" % ("R at onset (bed)", _fmt(sm["bed"]["R_onset"]), p["R_onset"]),
+        "%-38s %10s   %.2f" % ("Ms at onset (bed)", _fmt(sm["bed"]["Ms_onset"]), p["Ms_onset"]),
+        "%-38s %10s   %.1f" % ("Zavg at onset (bed)", _fmt(sm["bed"]["Z_onset"]), p["Z_onset"]),
+        "%-38s %10s   %d" % ("Z50 at onset (bed)", _fmt(sm["bed"]["Z50_onset"], "%.1f"), p["Z50_onset"]),
+        "%-38s %10s   %.3g" % ("void-ratio homogeneity S2 at rest", _fmt(sm["bed"]["S2_rest"], "%.3g"), p["S2"]),
+        "(onset state: %s, i_o = %s, the last stage before the bed lifts)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])),
+        "",
+        "per layer (1 = top)    Z rest  Z onset  Z50 on  Ms onset  R onset  B_R onset %  sliding onset",
+    ]
+    for l in sm["layers"]:
+        lines.append("  layer %2d            %6s  %7s  %6s  %8s  %7s  %11s  %13s" % (
+            l["layer"], _fmt(l["Z_rest"]), _fmt(l["Z_onset"]), _fmt(l["Z50_onset"], "%.1f"), _fmt(l["Ms_onset"]),
+            _fmt(l["R_onset"]), _fmt(l["B_R_onset"], "%.1f"), _fmt(l["Sc_onset"])))
+    lines += ["", "seed paper: Zavg %.3f (top) to %.3f (bottom) at rest, %.1f at onset; B_R %.0f %% (top) to %.0f %% "
+              "(bottom) at onset; sliding <= %.0f %% for i_hyd <= 1" % (p["Z_rest_top"], p["Z_rest_bottom"],
+                                                                      p["Z_onset"], p["B_R_onset_top"],
+                                                                      p["B_R_onset_bottom"], 100 * p["sliding_below_i1"]),
+              "", "stage          i_o     q [mm/s]  steady  time [s]"]
+    for r in sm["stages"]:
+        lines.append("  %-12s %6.3f  %9.4f  %6s  %8.3f" % (r["stage"], r["i_o"], 1e3 * r["q_m_per_s"],
+                                                            "yes" if r["steady"] else "no", r["time_s"]))
+    return "\n".join(lines) + "\n"
+
+
+def figures(series, meta, outdir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(outdir, exist_ok=True)
+    ratio = sigma_ratio(series)
+    n_l = len(ratio)
+    cmap = plt.get_cmap("viridis")
+    colours = [cmap(l / max(1, n_l - 1)) for l in range(n_l)]
+    ihyd = _layer_series(series, "i_hyd")
+    on = onset(series, meta)
+    i_t = meta["i_cr_terzaghi"]
+    saved = []
+
+    def save(fig, name):
+        path = os.path.join(outdir, name)
+        fig.tight_layout()
+        fig.savefig(path + ".tmp.png", dpi=110)
+        os.replace(path + ".tmp.png", path)
+        plt.close(fig)
+        saved.append(path)
+
+    def per_layer(ax, xs, ys, label_every=1):
+        for l in range(n_l):
+            pts = [(x, y) for x, y in zip(xs[l], ys[l]) if x is not None and y is not None]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, color=colours[l],
+                        label=("layer %d" % (l + 1)) if l % label_every == 0 or l == n_l - 1 else None)
+
+    # 1. i_hyd against sigma'/sigma'0
+    fig, ax = plt.subplots(figsize=(5.2, 4.2))
+    per_layer(ax, ratio, ihyd)
+    ax.axhline(i_t, color="k", ls="--", lw=0.8, label="Terzaghi i_cr = %.3f" % i_t)
+    ax.set_xlabel("sigma'_zz / sigma'_zz0")
+    ax.set_ylabel("local hydraulic gradient i_hyd")
+    ax.invert_xaxis()
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    save(fig, "ihyd_vs_stress.png")
+
+    # 2. B_R, Ms, Zavg against sigma'/sigma'0
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    for ax, key, lab in zip(axes, ("B_R", "Ms", "Z"), ("broken contacts B_R [%]", "stable fraction Ms", "Z_avg")):
+        per_layer(ax, ratio, _layer_series(series, key), label_every=max(1, n_l // 5))
+        ax.set_xlabel("sigma'_zz / sigma'_zz0")
+        ax.set_ylabel(lab)
+        ax.invert_xaxis()
+        ax.grid(alpha=0.3)
+    axes[1].axhline(0.75, color="k", ls=":", lw=0.8)
+    axes[0].legend(fontsize=7)
+    save(fig, "micro_vs_stress.png")
+
+    # 3. Z distributions at the hydrostatic state and at onset (bed)
+    snaps = series["snapshots"]
+    k_on = on["stage"] if on["stage"] is not None else len(snaps) - 1
+    fig, ax = plt.subplots(figsize=(5.2, 4.0))
+    for k, lab in ((0, "hydrostatic"), (k_on, "onset (%s)" % meta["rows"][k_on]["stage"])):
+        cdf = snaps[k]["bed"].get("Z_cdf") or []
+        pdf = [cdf[0]] + [cdf[j] - cdf[j - 1] for j in range(1, len(cdf))] if cdf else []
+        off = -0.2 if k == 0 else 0.2
+        ax.bar([j + off for j in range(len(pdf))], pdf, width=0.4, label=lab)
+    ax.set_xlabel("contacts per grain n_c")
+    ax.set_ylabel("fraction of grains")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, "Z_distribution.png")
+
+    # 4. Si histogram of the bottom layer per stage
+    fig, ax = plt.subplots(figsize=(5.6, 4.0))
+    for k, s in enumerate(snaps):
+        h = s["layers"][-1].get("Si_hist")
+        if not h:
+            continue
+        tot = float(sum(h)) or 1.0
+        nb = len(h)
+        ax.plot([(j + 0.5) / nb for j in range(nb)], [v / tot for v in h], "-", color=plt.get_cmap("plasma")(
+            k / max(1, len(snaps) - 1)), label="%s (i_o %.2f)" % (meta["rows"][k]["stage"], meta["rows"][k]["i_o_target"]))
+    ax.set_xlabel("sliding index Si = |f_t| / (mu |f_n|)")
+    ax.set_ylabel("fraction of contacts (bottom layer)")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6)
+    save(fig, "Si_histogram_bottom.png")
+
+    # 5. R against i_hyd and sigma'/sigma'0
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    R = _layer_series(series, "R")
+    per_layer(axes[0], ihyd, R, label_every=max(1, n_l // 5))
+    per_layer(axes[1], ratio, R, label_every=max(1, n_l // 5))
+    for ax, lab in zip(axes, ("i_hyd", "sigma'_zz / sigma'_zz0")):
+        ax.axhline(1.0, color="k", ls="--", lw=0.8)
+        ax.set_xlabel(lab)
+        ax.set_ylabel("constraint ratio R")
+        ax.grid(alpha=0.3)
+    axes[1].invert_xaxis()
+    axes[0].legend(fontsize=7)
+    save(fig, "R_vs_gradient_and_stress.png")
+
+    # 6. flow curve and effective stress against i_o
+    rows = meta["rows"]
+    i_o = [r["i_o_target"] for r in rows]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    axes[0].plot(i_o, [1e3 * r["q"] for r in rows], "o-")
+    axes[0].set_xlabel("overall gradient i_o")
+    axes[0].set_ylabel("discharge velocity q [mm/s]")
+    bed = _bed_series(series, "sigma_zz")
+    axes[1].plot(i_o, [b / bed[0] for b in bed], "ko-", label="bed (this run)")
+    xs = [0, max(i_o)]
+    axes[1].plot(xs, [max(0.0, 1 - x / i_t) for x in xs], "k:", lw=0.8, label="1 - i_o / i_cr (Terzaghi)")
+    axes[1].set_xlabel("overall gradient i_o")
+    axes[1].set_ylabel("sigma'_zz / sigma'_zz0")
+    axes[1].legend(fontsize=7)
+    for ax in axes:
+        ax.axvline(i_t, color="k", ls="--", lw=0.8)
+        if on["i_cr"]:
+            ax.axvline(on["i_cr"], color="r", ls="-.", lw=0.8)
+        ax.grid(alpha=0.3)
+    save(fig, "flow_curve.png")
+    return saved
+
+
+def write(out, series, meta, paper):
+    """Figures into out/figures, summary.json and summary.txt into out (atomically)."""
+    figures(series, meta, os.path.join(out, "figures"))
+    sm = summary(series, meta, paper)
+    with open(os.path.join(out, "summary.json.tmp"), "w") as f:
+        json.dump(sm, f, indent=1)
+    os.replace(os.path.join(out, "summary.json.tmp"), os.path.join(out, "summary.json"))
+    text = summary_text(sm)
+    with open(os.path.join(out, "summary.txt.tmp"), "w") as f:
+        f.write(text)
+    os.replace(os.path.join(out, "summary.txt.tmp"), os.path.join(out, "summary.txt"))
+    sys.stderr.write(text)
+    return sm
+
+
+if __name__ == "__main__":
+    run_dir = sys.argv[1]
+    with open(os.path.join(run_dir, "series.json")) as f:
+        ser = json.load(f)
+    with open(os.path.join(run_dir, "checkpoint", "meta.json")) as f:
+        met = json.load(f)
+    write(run_dir, ser, met, met.get("paper") or {})

@@ -23,7 +23,9 @@ How the gradient is imposed: the weakly compressible lattice cannot carry an exc
 rho_f g i H (a lattice density jump of order 1 at these resolutions), so the mean gradient G = rho_f g i_o
 drives the fluid of the bed's cell layers as a body force, the grains get the matching mean-gradient
 force, and the lattice carries only the deviations (fluidise.yade.PsmEngine.set_seepage; Coupler.hpp).
-The forced layers run from the floor to the current bed top: the gradient is i_o over the bed height.
+The forced layers run from the floor to the current bed top, and the head loss across them is held at
+i_o x H0 (H0 the settled bed height), as in a constant-head permeameter: an expanding bed sees
+i_o H0 / H.
 The lattice is periodic along z: fluid leaving the top re-enters through the plenum below the floor
 (a DEM floor wall the fluid passes through, like a porous plate); a DEM top sieve stops the grains.
 """
@@ -79,7 +81,8 @@ P = dict(
     cells_dmin=5.0,           # lattice cells across the smallest grain (dx = d_min / cells_dmin)
     sub_samples=8,            # sphere mapping sample columns per cell side (volume error 1.1e-3)
     plenum_dmax=2.0,          # free fluid below the floor, in d_max
-    headroom=0.6,             # free fluid above the settled bed, as a fraction of its height (expansion room)
+    headroom=0.3,             # free fluid above the settled bed, as a fraction of its height (expansion room;
+    #                         a lifted bed hits the sieve at ~sqrt(2 a h): more room, faster grains, higher Mach)
     g=9.81,                   # gravity [m/s^2]
     # equilibrium tests
     dry_tol=0.01,             # unbalanced force tolerance of the dry equilibria [-]
@@ -107,9 +110,10 @@ PRESETS = {
     # The seed paper's setting: 17,607 grains, E = 70 GPa, tau = 0.56, 5 cells per smallest grain.
     "paper": dict(psd_mm=[(0.80, 0), (0.90, 20), (1.00, 45), (1.10, 70), (1.20, 88), (1.30, 100)],
                   n_grains=17607, young=70e9, stage_max_time=1.0, dry_max_time=3.0, dry_check_steps=20000),
-    # ctest: a few hundred grains, frictionless lateral walls (no silo effect in a 6 d_max column), 5 layers.
-    "test": dict(n_grains=600, lateral_dmax=5.0, mu_wall=0.0, layers=5, stage_max_time=0.15, headroom=0.4,
-                 stages=[0.5, 0.8, 0.9, 1.0, 1.1, 1.5], dry_max_time=1.0),
+    # ctest: a few hundred grains, frictionless lateral walls (no silo effect in a 5 d_max column), 5 layers.
+    # Also E = 0.3 MPa (overlaps still < 0.5 % of the radius at these < 40 Pa stresses).
+    "test": dict(n_grains=600, lateral_dmax=5.0, mu_wall=0.0, layers=5, stage_max_time=0.1,
+                 young=3e5, stages=[0.5, 0.75, 0.9, 1.0, 1.5], dry_max_time=1.0),
 }
 
 PAPER_VALUES = dict(i_cr=1.050, i_cr_experiment=1.180, Z_rest_top=4.811, Z_rest_bottom=5.405, Z_onset=4.6,
@@ -336,9 +340,13 @@ def mean_discharge(eng):
     return float(np.mean(q))
 
 
-def coupled_stage(p, eng, ids, name, i_o, G, prog):
-    """One stage: seepage G [Pa/m] over the bed, run until steady or stage_max_time."""
-    eng.set_seepage(G, 0.0, None) if G != 0 else eng.set_seepage(0.0, 0.0, 0.0)
+def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None):
+    """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
+    height) held constant, run until steady or stage_max_time."""
+    if G != 0:
+        eng.set_seepage(G, 0.0, None, head_height=head_height)
+    else:
+        eng.set_seepage(0.0, 0.0, 0.0)
     prog.start_stage("%s (i_o = %.3f)" % (name, i_o))
     win = SteadyWindow(["q", "v"], p["steady_window"], p["steady_tol"], [p["q_floor"], p["v_floor"]])
     t0, w0 = O.time, time.time()
@@ -488,7 +496,8 @@ def run(a):
     stop_after = a.get("stop_after")
     for k in range(meta["completed"] + 1, len(p["stages"]) + 1):
         i_o = p["stages"][k - 1] * meta["i_cr_terzaghi"]
-        row = coupled_stage(p, eng, ids, "stage%d" % k, i_o, p["rho_f"] * p["g"] * i_o, prog)
+        row = coupled_stage(p, eng, ids, "stage%d" % k, i_o, p["rho_f"] * p["g"] * i_o, prog,
+                            head_height=meta["rows"][0]["bed_top"])
         meta["snapshots"].append(snapshot(out, eng, d, k, "stage%d" % k))
         meta["rows"].append(row)
         meta["completed"] = k

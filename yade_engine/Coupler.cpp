@@ -2,6 +2,7 @@
 #include "yade_engine/Coupler.hpp"
 
 #include <chrono>
+#include <omp.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,6 +50,19 @@ int cellsAlong(const CouplerParams& p, int a) {
                                     std::to_string(p.dx) + " m");
     return int(n);
 }
+
+//! The fluid's OpenMP thread count for the lifetime of the guard; the caller's setting is restored
+//! (YADE runs its engines with -j threads, 1 by default, in the same thread).
+class FluidThreads {
+public:
+    explicit FluidThreads(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n > 0 ? n : omp_get_num_procs()); }
+    ~FluidThreads() { omp_set_num_threads(saved_); }
+    FluidThreads(const FluidThreads&) = delete;
+    FluidThreads& operator=(const FluidThreads&) = delete;
+
+private:
+    int saved_;
+};
 
 } // namespace
 
@@ -187,6 +201,7 @@ void Coupler::step(std::size_t n, const double* position, const double* velocity
         return std::chrono::duration<double>(b - a).count();
     };
     Impl& d = *impl_;
+    const FluidThreads threads(d.p.threads);
     const auto t0 = Clock::now();
     d.toLattice(n, position, velocity, angularVelocity, radius);
     d.solver.setParticles(n, d.lpos.data(), d.lvel.data(), d.p.torque ? d.lang.data() : nullptr, d.lrad.data());
@@ -266,6 +281,7 @@ std::int64_t Coupler::lbmStep() const { return std::int64_t(impl_->solver.stepCo
 
 snapshot::Fluid Coupler::fluidProfile() const {
     Impl& d = *impl_;
+    const FluidThreads threads(d.p.threads);
     const lbm::SliceProfiles s = d.solver.sliceProfiles();
     snapshot::Fluid f;
     f.rhoF = d.p.rhoF;

@@ -45,6 +45,8 @@ struct CouplerParams {
     std::array<double, 3> gravity{0, 0, -9.81}; //!< [m/s^2], for the static buoyancy -rho_f V g
     std::array<double, 3> bodyAcceleration{0, 0, 0}; //!< uniform driving acceleration of the fluid [m/s^2]
     bool torque = true;                    //!< compute hydrodynamic torques
+    int threads = 0;                       //!< OpenMP threads of the fluid (0: all processors). Set for
+                                           //!< each call only: YADE's own thread count (-j) is untouched
     int subSamples = 12;                   //!< sphere mapping: s x s sample columns per cell (volume error
                                            //!< 5e-4 at 12, 1.1e-3 at 8; mapping cost ~ s^2)
 };

@@ -96,6 +96,57 @@ py::array_t<double> asRows(const std::vector<double>& v) {
 }
 #endif
 
+py::array_t<double> vec3Rows(const std::vector<snapshot::Vec3>& v) {
+    return py::array_t<double>({py::ssize_t(v.size()), py::ssize_t(3)}, v.empty() ? nullptr : v.front().data());
+}
+
+template <class T>
+py::array_t<T> column(const std::vector<T>& v) {
+    return py::array_t<T>(py::ssize_t(v.size()), v.data());
+}
+
+//! A snapshot file as a dict of NumPy arrays (the keys of fluidise.snapshot.gather, plus "fluid").
+py::dict readSnapshotToDict(const std::string& path) {
+    const snapshot::Snapshot s = snapshot::readSnapshot(path);
+    py::dict d;
+    d["time"] = s.time;
+    d["step"] = s.step;
+    d["source"] = s.source;
+    d["box_min"] = s.domain.boxMin;
+    d["box_max"] = s.domain.boxMax;
+    d["gravity"] = s.domain.gravity;
+    d["periodic"] = s.domain.periodic;
+    const snapshot::Particles& P = s.particles;
+    std::vector<double> mass(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) mass[i] = P.massOf(i);
+    d["id"] = column(P.id);
+    d["position"] = vec3Rows(P.position);
+    d["radius"] = column(P.radius);
+    d["velocity"] = vec3Rows(P.velocity);
+    d["angular_velocity"] = vec3Rows(P.angularVelocity);
+    d["mass"] = column(mass);
+    const snapshot::Contacts& C = s.contacts;
+    d["id1"] = column(C.id1);
+    d["id2"] = column(C.id2);
+    d["point"] = vec3Rows(C.point);
+    d["normal"] = vec3Rows(C.normal);
+    d["force_normal"] = vec3Rows(C.forceNormal);
+    d["force_tangential"] = vec3Rows(C.forceTangential);
+    d["friction"] = column(C.friction);
+    if (s.fluid) {
+        py::dict f;
+        f["z"] = column(s.fluid->profileZ);
+        f["pressure"] = column(s.fluid->pressure);
+        f["discharge_velocity"] = column(s.fluid->dischargeVelocity);
+        f["rho_f"] = s.fluid->rhoF;
+        f["nu_f"] = s.fluid->nuF;
+        f["dx"] = s.fluid->dx;
+        f["dt"] = s.fluid->dt;
+        d["fluid"] = f;
+    }
+    return d;
+}
+
 } // namespace
 
 PYBIND11_MODULE(_fluidise, m) {
@@ -104,6 +155,8 @@ PYBIND11_MODULE(_fluidise, m) {
     m.def("write_snapshot", &writeSnapshotFromDict, py::arg("path"), py::arg("arrays"), py::arg("source") = "yade",
           py::arg("coupler") = py::none(),
           "Write a schema-v1 snapshot from the dict of arrays made by fluidise.snapshot.gather (atomic).");
+    m.def("read_snapshot", &readSnapshotToDict, py::arg("path"),
+          "Read and validate a schema-v1 snapshot into a dict of NumPy arrays (SnapshotError naming the dataset).");
 #ifdef FLUIDISE_HAVE_COUPLER
     py::class_<CouplerParams>(m, "CouplerParams", "Parameters of the coupled fluid (SI units)")
         .def(py::init<>())
@@ -127,7 +180,8 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("gravity", &CouplerParams::gravity)
         .def_readwrite("body_acceleration", &CouplerParams::bodyAcceleration)
         .def_readwrite("torque", &CouplerParams::torque)
-        .def_readwrite("sub_samples", &CouplerParams::subSamples);
+        .def_readwrite("sub_samples", &CouplerParams::subSamples)
+        .def_readwrite("threads", &CouplerParams::threads);
     py::class_<Coupler>(m, "Coupler", "PSM lattice-Boltzmann fluid: sphere arrays in, forces and torques out (SI)")
         .def(py::init<const CouplerParams&>())
         .def_property_readonly("dt_lbm", &Coupler::dtLbm)

@@ -168,7 +168,7 @@ def figures(series, meta, outdir):
     ax.axhline(i_t, color="k", ls="--", lw=0.8, label="Terzaghi i_cr = %.3f" % i_t)
     ax.set_xlabel("sigma'_zz / sigma'_zz0")
     ax.set_ylabel("local hydraulic gradient i_hyd")
-    ax.invert_xaxis()
+    ax.set_xlim(1.15, -0.05)  # layers pressed against the top sieve after the bed lifts are off-scale
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     save(fig, "ihyd_vs_stress.png")
@@ -179,7 +179,7 @@ def figures(series, meta, outdir):
         per_layer(ax, ratio, _layer_series(series, key), label_every=max(1, n_l // 5))
         ax.set_xlabel("sigma'_zz / sigma'_zz0")
         ax.set_ylabel(lab)
-        ax.invert_xaxis()
+        ax.set_xlim(1.15, -0.05)
         ax.grid(alpha=0.3)
     axes[1].axhline(0.75, color="k", ls=":", lw=0.8)
     axes[0].legend(fontsize=7)
@@ -227,7 +227,7 @@ def figures(series, meta, outdir):
         ax.set_xlabel(lab)
         ax.set_ylabel("constraint ratio R")
         ax.grid(alpha=0.3)
-    axes[1].invert_xaxis()
+    axes[1].set_xlim(1.15, -0.05)
     axes[0].legend(fontsize=7)
     save(fig, "R_vs_gradient_and_stress.png")
 

@@ -112,3 +112,9 @@ def write_snapshot(path, O, box=None, engine=None, source="yade"):
     arrays = gather(O, box)
     coupler = engine.coupler if engine is not None else None
     _fluidise.write_snapshot(str(path), arrays, source, coupler)
+
+
+def read_snapshot(path):
+    """A schema-v1 snapshot as a dict of NumPy arrays (keys as in :func:`gather`, plus ``fluid`` when the
+    file has /fluid); raises ``fluidise._fluidise.SnapshotError`` naming the file and dataset if invalid."""
+    return _fluidise.read_snapshot(str(path))

@@ -20,6 +20,7 @@ The engine owns the permanent force and torque of the bodies it couples. Fixed b
 """
 import builtins
 import itertools
+import os
 import time
 
 import numpy as np
@@ -45,13 +46,16 @@ class PsmEngine:
       solid_operator  "nt" (Eq. 28 of Owen et al. 2011, the seed paper's form) or "solid-eq" (Eq. 33,
                   the most accurate drag: Zick & Homsy -0.4 % vs -3.8 % at 16 cells per d) or "superposition"
       torque      compute hydrodynamic torques (switch off when rotations are blocked)
+      threads     OpenMP threads of the fluid (default: $FLUIDISE_THREADS, else all processors; YADE's own
+                  thread count, ``yade -j``, 1 by default, is not changed; YADE exports it as
+                  OMP_NUM_THREADS, which is therefore not used here)
       sub_samples sphere mapping: s x s sample columns per cell (12: volume error 5e-4; 8: 1.1e-3, half the cost)
       bodies      ids to couple (default: every dynamic sphere)
     """
 
     def __init__(self, O, domain, fluid=None, resolution=None, bc=None, tau=0.56, collision="trt",
                  weighting="tau", solid_operator="nt", torque=True, bodies=None, gravity=None, progress=None,
-                 sub_samples=12):
+                 sub_samples=12, threads=None):
         if resolution is None or resolution <= 0:
             raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
         fluid = {**dict(rho=1000.0, nu=1e-6), **(fluid or {})}
@@ -65,6 +69,7 @@ class PsmEngine:
         p.rho_f, p.nu_f, p.tau = float(fluid["rho"]), float(fluid["nu"]), float(tau)
         p.collision, p.weighting, p.solid_operator, p.torque = collision, weighting, solid_operator, bool(torque)
         p.sub_samples = int(sub_samples)
+        p.threads = int(threads if threads is not None else os.environ.get("FLUIDISE_THREADS", "0") or 0)
         p.boundary = [bc["x"], bc["y"], bc["z"]]
         p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])
         p.body_acceleration = tuple(map(float, bc["body_acceleration"]))
@@ -83,14 +88,18 @@ class PsmEngine:
         self._seepage = None  # (G [Pa/m], z_bottom [m], z_top [m] or None = follow the bed top)
 
     # -- seepage -----------------------------------------------------------------------------------
-    def set_seepage(self, gradient, z_bottom, z_top=None):
+    def set_seepage(self, gradient, z_bottom, z_top=None, head_height=None):
         """Impose upward seepage: a mean excess-pressure gradient ``gradient`` = -dp/dz [Pa/m] (rho_f g i
         for a hydraulic gradient i) between ``z_bottom`` and ``z_top`` [m]. With ``z_top=None`` the top
         follows the bed at every exchange (the 99.5th percentile of the coupled grains' tops z + r, so a
         few grains thrown above the surface do not stretch it): the gradient then acts over the current
         bed height. The lattice carries only the deviations from the mean gradient (see
-        ``Coupler::setSeepage``); snapshots get the full excess pressure. ``gradient=0`` removes it."""
-        self._seepage = (float(gradient), float(z_bottom), None if z_top is None else float(z_top))
+        ``Coupler::setSeepage``); snapshots get the full excess pressure. ``gradient=0`` removes it.
+        ``head_height`` [m] (with ``z_top=None``): keep the total excess-pressure drop at
+        ``gradient * head_height`` (a constant-head permeameter, i_o = head loss / initial sample height):
+        as the bed expands to a height H the gradient inside it becomes ``gradient * head_height / H``."""
+        self._seepage = (float(gradient), float(z_bottom), None if z_top is None else float(z_top),
+                         None if head_height is None else float(head_height))
         self._apply_seepage(self.gather()[0] if z_top is None else None)
 
     def bed_top(self, pos=None):
@@ -100,9 +109,11 @@ class PsmEngine:
         return float(np.quantile(pos[:, 2] + self.radius, 0.995)) if len(self.radius) else 0.0
 
     def _apply_seepage(self, pos):
-        G, z0, z1 = self._seepage
+        G, z0, z1, head = self._seepage
         if z1 is None:
             z1 = max(z0, self.bed_top(pos))
+            if head is not None and z1 > z0:
+                G *= head / (z1 - z0)
         self.coupler.set_seepage(G, z0, z1)
 
     # -- geometry ------------------------------------------------------------------------------

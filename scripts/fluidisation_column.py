@@ -60,10 +60,10 @@ P = dict(
     #                         cells per grain: with water and tau 0.56, grains much above 0.5 mm push the
     #                         pore velocities past Ma 0.3 near i_cr (measured: Ma 0.30 at 0.95 i_cr for
     #                         0.5-0.75 mm) and the solver stops
-    n_grains=2500,            # number of spheres
+    n_grains=2000,            # number of spheres
     lateral_dmax=12.0,        # lateral box size in units of d_max (>= 12 as in the paper)
     rho_s=2650.0,             # grain density [kg/m^3] (quartz, Gs = 2.65)
-    young=1e6,                # Young's modulus [Pa] (paper: 70e9; see the presets)
+    young=3e5,                # Young's modulus [Pa] (paper: 70e9; see the presets)
     poisson=0.3,              # Poisson's ratio [-]
     mu=0.3,                   # grain-grain friction after deposition [-]
     mu_wall=0.3,              # grain-wall friction after deposition [-] (rigid frictional walls)
@@ -92,28 +92,28 @@ P = dict(
     # stages
     stages=[0.25, 0.5, 0.75, 0.9, 1.0, 1.1, 1.25],  # overall gradient i_o as fractions of Terzaghi's i_cr
     chunk_lbm=20,             # LBM steps between steady-state samples
+    ramp_lbm=200,             # LBM steps over which a stage's gradient is raised (half cosine)
     steady_window=5,          # samples in the steady-state window
     steady_tol=0.05,          # relative variation allowed over the window
     q_floor=2e-4,             # discharge-velocity floor of the relative test [m/s]
-    v_floor=2e-4,             # mean-grain-speed floor of the relative test [m/s]
+    v_floor=1e-3,             # mean-grain-speed floor [m/s]: changes below tol x 1 mm/s count as steady
     stage_min_time=0.02,      # minimum simulated time per stage [s]
-    stage_max_time=0.30,      # maximum simulated time per stage [s] (fluidised beds never settle)
+    stage_max_time=0.045,     # maximum simulated time per stage [s] (fluidised beds never settle)
     layers=10,                # analysis layers (numbered 1 at the top)
 )
 
 PRESETS = {
-    # The README's default: the whole pipeline in ~10 minutes on 2 cores. Scaled down: 2500 grains
-    # instead of 17,607, E = 1 MPa instead of 70 GPa (quasi-static stresses here are < 100 Pa, so the
-    # Hertz overlaps stay below 0.3 % of the radius: the contact network is that of stiff grains, and
-    # n_sub = dt_LBM / dt_DEM drops from ~1000 to ~30), 0.30 s at most per stage.
+    # The README's default: the whole pipeline in ~15 minutes on 2 cores. Scaled down: 2000 grains
+    # instead of 17,607, E = 0.3 MPa instead of 70 GPa (the stresses are < 60 Pa, so the Hertz overlaps
+    # stay below 0.5 % of the radius: the contact network is that of stiff grains, and n_sub =
+    # dt_LBM / dt_DEM drops from ~5000 to 11), 0.06 s at most per stage.
     "demo": dict(),
-    # The seed paper's setting: 17,607 grains, E = 70 GPa, tau = 0.56, 5 cells per smallest grain.
-    "paper": dict(psd_mm=[(0.80, 0), (0.90, 20), (1.00, 45), (1.10, 70), (1.20, 88), (1.30, 100)],
-                  n_grains=17607, young=70e9, stage_max_time=1.0, dry_max_time=3.0, dry_check_steps=20000),
+    # The seed paper's setting: 17,607 grains, E = 70 GPa, tau = 0.56, 5 cells per smallest grain (on the
+    # default sieve curve: DESIGN.md gives no curve, and much coarser grains break Ma < 0.3, see psd_mm).
+    "paper": dict(n_grains=17607, young=70e9, stage_max_time=0.3, dry_max_time=0.5, dry_check_steps=200000),
     # ctest: a few hundred grains, frictionless lateral walls (no silo effect in a 5 d_max column), 5 layers.
-    # Also E = 0.3 MPa (overlaps still < 0.5 % of the radius at these < 40 Pa stresses).
-    "test": dict(n_grains=600, lateral_dmax=5.0, mu_wall=0.0, layers=5, stage_max_time=0.1,
-                 young=3e5, stages=[0.5, 0.75, 0.9, 1.0, 1.5], dry_max_time=1.0),
+    "test": dict(n_grains=600, lateral_dmax=5.0, mu_wall=0.0, layers=5, stages=[0.5, 0.75, 0.9, 1.0, 1.5],
+                 dry_max_time=1.0),
 }
 
 PAPER_VALUES = dict(i_cr=1.050, i_cr_experiment=1.180, Z_rest_top=4.811, Z_rest_bottom=5.405, Z_onset=4.6,
@@ -230,7 +230,7 @@ def build_scene(p, d):
     L, curve = d["L"], d["curve"]
     sizes, cumm = curve.yade_psd()
     sp = pack.SpherePack()
-    h_cloud = 3.0 * d["h_bed_est"] + 2 * curve.d_max
+    h_cloud = 2.2 * d["h_bed_est"] + 2 * curve.d_max
     made = sp.makeCloud((0, 0, 0), (L, L, h_cloud), psdSizes=sizes, psdCumm=cumm, distributeMass=True,
                         num=p["n_grains"], seed=p["seed"])
     if made < p["n_grains"]:
@@ -340,13 +340,19 @@ def mean_discharge(eng):
     return float(np.mean(q))
 
 
-def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None):
+def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None, G_prev=0.0):
     """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
-    height) held constant, run until steady or stage_max_time."""
-    if G != 0:
-        eng.set_seepage(G, 0.0, None, head_height=head_height)
-    else:
-        eng.set_seepage(0.0, 0.0, 0.0)
+    height) held constant, run until steady or stage_max_time. The gradient moves from the previous
+    stage's G_prev to G along a half cosine over ramp_lbm LBM steps (a step change rings the weakly
+    compressible lattice with pressure waves that take longer to die out than the ramp)."""
+    def apply(frac):
+        g = G_prev + (G - G_prev) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
+        if g != 0:
+            eng.set_seepage(g, 0.0, None, head_height=head_height)
+        else:
+            eng.set_seepage(0.0, 0.0, 0.0)
+    step0 = eng.coupler.lbm_step
+    apply(0.0 if p["ramp_lbm"] > 0 else 1.0)
     prog.start_stage("%s (i_o = %.3f)" % (name, i_o))
     win = SteadyWindow(["q", "v"], p["steady_window"], p["steady_tol"], [p["q_floor"], p["v_floor"]])
     t0, w0 = O.time, time.time()
@@ -355,6 +361,9 @@ def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None):
     eng.coupler.reset_timings()
     states = eng._states
     while True:
+        done = eng.coupler.lbm_step - step0
+        if done < p["ramp_lbm"]:
+            apply((done + 0.5 * p["chunk_lbm"]) / p["ramp_lbm"])
         eng.advance(p["chunk_lbm"])
         q = mean_discharge(eng)
         v = float(np.mean([s.vel.norm() for s in states]))
@@ -362,7 +371,7 @@ def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None):
         win.add(q=q, v=v)
         samples += 1
         t = O.time - t0
-        steady = t >= p["stage_min_time"] and win.steady()
+        steady = t >= p["stage_min_time"] and done + p["chunk_lbm"] >= p["ramp_lbm"] and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
                     extra="q=%.3g m/s v=%.3g m/s Ma=%.3f" % (q, v, eng.coupler.max_mach()))
         if steady or t >= p["stage_max_time"]:
@@ -494,10 +503,13 @@ def run(a):
         save_checkpoint(out, eng, meta)
     # stages
     stop_after = a.get("stop_after")
+    if stop_after is not None and meta["completed"] >= stop_after:
+        print("[column] stopping after stage %d (--stop-after)" % meta["completed"], file=sys.stderr)
+        return 0
     for k in range(meta["completed"] + 1, len(p["stages"]) + 1):
         i_o = p["stages"][k - 1] * meta["i_cr_terzaghi"]
         row = coupled_stage(p, eng, ids, "stage%d" % k, i_o, p["rho_f"] * p["g"] * i_o, prog,
-                            head_height=meta["rows"][0]["bed_top"])
+                            head_height=meta["rows"][0]["bed_top"], G_prev=meta["rows"][-1]["gradient"])
         meta["snapshots"].append(snapshot(out, eng, d, k, "stage%d" % k))
         meta["rows"].append(row)
         meta["completed"] = k

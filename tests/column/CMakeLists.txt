@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+# The fluidisation column end to end with real YADE (scripts/fluidisation_column.py --preset test):
+# one unbroken run checked for physics, and a run killed after stage 1 and resumed, compared with it.
+if(NOT TARGET _fluidise)
+  return()
+endif()
+find_program(YADE_EXECUTABLE yade REQUIRED)
+set(script ${PROJECT_SOURCE_DIR}/scripts/fluidisation_column.py)
+set(dir ${CMAKE_BINARY_DIR}/tests/column)
+set(env "PYTHONPATH=${FLUIDISE_PYTHON_DIR};FLUIDISE_CLI=$<TARGET_FILE:fluidise>;FLUIDISE_THREADS=1")
+
+add_test(NAME column_run COMMAND sh -c "rm -rf '${dir}/unbroken' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --out '${dir}/unbroken'")
+add_test(NAME column_resume_run
+         COMMAND sh -c "rm -rf '${dir}/resumed' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' run '${YADE_EXECUTABLE}' '${script}' '${dir}/resumed'")
+add_test(NAME column_physics
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py ${dir}/unbroken)
+add_test(NAME column_resume_compare
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py compare ${dir}/unbroken ${dir}/resumed)
+set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
+set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
+set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
+set_tests_properties(column_run column_resume_run column_physics column_resume_compare PROPERTIES
+                     LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")

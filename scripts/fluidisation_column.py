@@ -17,7 +17,7 @@ Stages (each printed with progress on stderr):
      seed paper's form and a summary (JSON + text) next to the paper's values.
 Output in DIR (default results/column-<preset>): snapshots/*.h5, stages.csv, series.json, layers.csv,
 figures/*.png, summary.json, summary.txt, checkpoint/ (YADE save + fluid state of the last completed
-stage; --resume DIR continues a killed run from there with the same results).
+stage; --resume DIR continues a killed run from there with the same results to round-off).
 
 How the gradient is imposed: the weakly compressible lattice cannot carry an excess pressure drop of
 rho_f g i H (a lattice density jump of order 1 at these resolutions), so the mean gradient G = rho_f g i_o

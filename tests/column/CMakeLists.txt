@@ -22,3 +22,6 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
+
+add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)
+set_tests_properties(column_psd PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")

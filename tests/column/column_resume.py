@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Resume after a kill: run the test column, SIGKILL it once stage 1 is checkpointed, resume it with
---resume up to the next stage, and (mode ``compare``) check that stage against an unbroken run.
+--resume up to the next stage, and (mode ``compare``) check that stage against an unbroken run (to
+round-off: see the tolerances in compare()).
 
 usage: /usr/bin/python3 tests/column/column_resume.py run YADE SCRIPT DIR
        /usr/bin/python3 tests/column/column_resume.py compare UNBROKEN_DIR DIR
@@ -50,26 +51,47 @@ def compare(unbroken, d):
     name = "%02d_stage%d.h5" % (k, k)
     a = read_snapshot(os.path.join(unbroken, "snapshots", name))
     b = read_snapshot(os.path.join(d, "snapshots", name))
-    # Reference: the unbroken run. Tolerance 0 (bitwise): the fluid state is restored bit for bit, YADE's
-    # binary save keeps every double, the DEM runs on one thread and the fluid's reductions have a fixed
-    # order for a fixed thread count.
+    # Reference: the unbroken run. Not bitwise: the fluid state is restored bit for bit and YADE's binary
+    # save keeps every double, but O.load rebuilds the interaction container in another order, so each
+    # grain's contact forces are summed in another order (round-off, 1e-16 relative) and one stage of
+    # ~600 LBM / 6600 DEM steps amplifies that. Tolerances: 1e-12 m in position (3e-9 of the smallest
+    # grain; measured 1.5e-16 m), 1e-9 m/s (measured 3.5e-15), 1e-6 rad/s in angular velocity (grains
+    # spin at ~1 rad/s; measured 1.4e-10), contact forces to 1e-9 of the largest normal force, matched
+    # by id pair and contact point, the same set of contacts, and 1e-9 Pa in the pressure profile (measured 3e-13 Pa).
     bad = []
-    for key in ("position", "velocity", "angular_velocity"):
-        if a[key].shape != b[key].shape or not np.array_equal(a[key], b[key]):
-            bad.append("%s differs (max |diff| %g)" % (key, float(np.max(np.abs(a[key] - b[key])))
-                       if a[key].shape == b[key].shape else -1))
-    for key in ("id1", "id2", "force_normal", "force_tangential"):
-        if a[key].shape != b[key].shape or not np.array_equal(a[key], b[key]):
-            bad.append("contacts: %s differs" % key)
-    if not np.array_equal(a["fluid"]["pressure"], b["fluid"]["pressure"]):
-        bad.append("fluid pressure differs (max |diff| %g Pa)"
-                   % float(np.max(np.abs(a["fluid"]["pressure"] - b["fluid"]["pressure"]))))
+    if not np.array_equal(a["id"], b["id"]):
+        bad.append("particle ids differ")
+    for key, tol in (("position", 1e-12), ("velocity", 1e-9), ("angular_velocity", 1e-6)):
+        diff = float(np.max(np.abs(a[key] - b[key])))
+        print("max |diff| of %s: %.3g (tolerance %.0e)" % (key, diff, tol))
+        if not diff <= tol:
+            bad.append("%s differs by %g > %g" % (key, diff, tol))
+
+    def contacts(s):
+        # a grain touching two walls has two (id, -1) pairs: the contact point breaks the tie
+        order = np.lexsort((s["point"][:, 2], s["point"][:, 1], s["point"][:, 0], s["id2"], s["id1"]))
+        return (list(zip(s["id1"][order].tolist(), s["id2"][order].tolist())),
+                s["force_normal"][order], s["force_tangential"][order])
+    pa, fna, fta = contacts(a)
+    pb, fnb, ftb = contacts(b)
+    if pa != pb:
+        bad.append("the sets of contacts differ (%d vs %d)" % (len(pa), len(pb)))
+    else:
+        scale = float(np.max(np.linalg.norm(fna, axis=1))) if len(pa) else 1.0
+        diff = max(float(np.max(np.abs(fna - fnb))), float(np.max(np.abs(fta - ftb)))) if len(pa) else 0.0
+        print("max |diff| of contact forces: %.3g of the largest normal force" % (diff / scale))
+        if not diff <= 1e-9 * scale:
+            bad.append("contact forces differ by %g N (> 1e-9 x %g N)" % (diff, scale))
+    dp = float(np.max(np.abs(a["fluid"]["pressure"] - b["fluid"]["pressure"])))
+    print("max |diff| of the pressure profile: %.3g Pa" % dp)
+    if not dp <= 1e-9:
+        bad.append("fluid pressure differs by %g Pa" % dp)
     if a["time"] != b["time"] or a["step"] != b["step"]:
         bad.append("time/step differ: %r/%r vs %r/%r" % (a["time"], a["step"], b["time"], b["step"]))
     if bad:
         raise SystemExit("stage %d after resume != unbroken run: %s" % (k, "; ".join(bad)))
-    print("stage %d after kill + resume is bit-identical to the unbroken run (%d grains, %d contacts)"
-          % (k, len(a["id"]), len(a["id1"])))
+    print("stage %d after kill + resume matches the unbroken run (%d grains, %d contacts)"
+          % (k, len(a["id"]), len(pa)))
 
 
 if __name__ == "__main__":

@@ -47,19 +47,19 @@ TEST(Conservation, BodyForceActsOnItsLayersOnly) {
   LbmSolver s(p);
   s.setBodyForce(Vec3(0, 0, 1e-5), 5, 12);
   const int n = 40;
+  const auto momentumZ = [](const LbmSolver& solver) {
+    const std::size_t N = solver.grid().cells();
+    long double jz = 0;
+    for (int i = 0; i < d3q19::Q; ++i)
+      for (std::size_t k = 0; k < N; ++k) jz += solver.populations()[i * N + k] * d3q19::c[i][2];
+    return double(jz);
+  };
   s.run(n);
-  const std::size_t N = s.grid().cells();
-  long double jz = 0;
-  for (int i = 0; i < d3q19::Q; ++i)
-    for (std::size_t k = 0; k < N; ++k) jz += s.populations()[i * N + k] * d3q19::c[i][2];
-  EXPECT_NEAR(double(jz) / (n * 1e-5 * p.nx * p.ny * 7), 1.0, 1e-12);
+  EXPECT_NEAR(momentumZ(s) / (n * 1e-5 * p.nx * p.ny * 7), 1.0, 1e-12);
   // Reference: the same force on all 20 layers gives 20/7 of that momentum.
   LbmSolver all(p);
   all.run(n);
-  long double jzAll = 0;
-  for (int i = 0; i < d3q19::Q; ++i)
-    for (std::size_t k = 0; k < N; ++k) jzAll += all.populations()[i * N + k] * d3q19::c[i][2];
-  EXPECT_NEAR(double(jzAll) / (n * 1e-5 * p.nx * p.ny * 20), 1.0, 1e-12);
+  EXPECT_NEAR(momentumZ(all) / (n * 1e-5 * p.nx * p.ny * 20), 1.0, 1e-12);
   EXPECT_THROW(s.setBodyForce(Vec3(0, 0, 1e-5), 8, 3), std::invalid_argument);
 }
 

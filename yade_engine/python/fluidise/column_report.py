@@ -244,12 +244,13 @@ def figures(series, meta, outdir):
     axes[1].plot(xs, [max(0.0, 1 - x / i_t) for x in xs], "k:", lw=0.8, label="1 - i_o / i_cr (Terzaghi)")
     axes[1].set_xlabel("overall gradient i_o")
     axes[1].set_ylabel("sigma'_zz / sigma'_zz0")
-    axes[1].legend(fontsize=7)
     for ax in axes:
-        ax.axvline(i_t, color="k", ls="--", lw=0.8)
+        ax.axvline(i_t, color="k", ls="--", lw=0.8, label="Terzaghi i_cr %.3f" % i_t)
         if on["i_cr"]:
-            ax.axvline(on["i_cr"], color="r", ls="-.", lw=0.8)
+            ax.axvline(on["i_cr"], color="r", ls="-.", lw=0.8, label="measured i_cr %.3f" % on["i_cr"])
         ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7)
     save(fig, "flow_curve.png")
     return saved
 

@@ -6,17 +6,23 @@
 # stream + force sums) measured in that run, and the split projected to the paper's sub-cycling ratio
 # (E = 70 GPa: n_sub from the same DEM step rule) with the DEM cost per step measured here.
 #
-# usage: scripts/bench_coupling.sh [OUTDIR] [N_GRAINS]     (default results/bench-coupling, 3000)
+# usage: scripts/bench_coupling.sh [OUTDIR] [N_GRAINS]   (default results/bench-coupling, 3000)
+#        scripts/bench_coupling.sh --from RUN_DIR         (the hydrostatic stage of an existing column run)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-out="${1:-$root/results/bench-coupling}"
-n="${2:-3000}"
-rm -rf "$out"
-yade -n -x "$root/scripts/fluidisation_column.py" --preset demo --set n_grains="$n" --stop-after 0 \
-  --out "$out" 2> "$out.log" || { tail -20 "$out.log"; exit 1; }
-/usr/bin/python3 - "$out" "$out.log" <<'PY'
-import csv, json, math, re, sys
-out, log = sys.argv[1], sys.argv[2]
+if [ "${1:-}" = "--from" ]; then
+  out="$2"
+else
+  out="${1:-$root/results/bench-coupling}"
+  n="${2:-3000}"
+  rm -rf "$out"
+  mkdir -p "$(dirname "$out")"
+  yade -j2 -n -x "$root/scripts/fluidisation_column.py" --preset demo --set n_grains="$n" --stop-after 0 \
+    --out "$out" 2> "$out.log" || { tail -20 "$out.log"; exit 1; }
+fi
+/usr/bin/python3 - "$out" <<'PY'
+import csv, json, math, sys
+out = sys.argv[1]
 row = next(csv.DictReader(open(out + "/stages.csv")))
 meta = json.load(open(out + "/checkpoint/meta.json"))
 p = meta["params"]
@@ -25,9 +31,9 @@ n_sub = meta["n_sub"]
 wall = float(row["wall"])
 part = dict(dem=float(row["wall_dem_other"]), python=float(row["wall_python"]),
             mapping=float(row["wall_mapping"]), lbm=float(row["wall_lbm"]))
-lattice = re.search(r"lattice (\d+x\d+x\d+) = (\d+) cells", open(log).read())
-print("coupled bed: %d grains, lattice %s, %d LBM steps at rest, n_sub = %d (E = %.3g Pa)"
-      % (len(meta["ids"]), lattice.group(1), steps, n_sub, p["young"]))
+grid = meta["grid"]
+print("coupled bed: %d grains, lattice %s = %d cells, %d LBM steps at rest, n_sub = %d (E = %.3g Pa)"
+      % (len(meta["ids"]), "x".join(map(str, grid)), grid[0] * grid[1] * grid[2], steps, n_sub, p["young"]))
 print("| per LBM step | measured [ms] | share | at the paper's n_sub [ms] | share |")
 print("|---|---|---|---|---|")
 # paper: E = 70 GPa -> DEM step scales as sqrt(E_run / 70e9) (P-wave rule), so n_sub x sqrt(70e9 / E_run)

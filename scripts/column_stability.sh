@@ -4,16 +4,18 @@
 # and records its outcome (ran to the end, or stopped with which diagnostic), the DEM sub-steps per LBM
 # step and the wall time. Writes OUTDIR/stability.md (a Markdown table) and one log per case.
 #
-# usage: scripts/column_stability.sh [OUTDIR]      (default results/stability; ~20 min on 2 cores)
+# usage: scripts/column_stability.sh [OUTDIR [CASE...]]   (default results/stability, all cases; ~20 min)
 set -u
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$root/results/stability}"
+shift || true
+only=" $* "
 mkdir -p "$out"
 script="$root/scripts/fluidisation_column.py"
 
 # name | what it probes | arguments to the test preset
 cases=(
-  "E70GPa|E = 70 GPa with the paper's tau 0.56 (100 grains, 2 ms of seepage at 0.5 i_cr)|--set young=70e9 --set n_grains=100 --set dry_max_time=0.05 --set dry_check_steps=200000 --set stage_max_time=0.002 --set stage_min_time=0.002 --set ramp_lbm=10 --stages 0.5"
+  "E70GPa|E = 70 GPa with the paper's tau 0.56 (100 grains, 2 ms of seepage at 0.5 i_cr)|--set young=70e9 --set n_grains=100 --set dry_max_time=0.03 --set dry_check_steps=200000 --set stage_max_time=0.002 --set stage_min_time=0.002 --set ramp_lbm=10 --stages 0.5"
   "tau0.51|tau = 0.51 (dt_LBM 1/6 of tau 0.56)|--set tau=0.51 --set stage_max_time=0.03 --stages 0.5,1.0"
   "tau1.5|tau = 1.5 (dt_LBM 17 x tau 0.56)|--set tau=1.5 --stages 0.5,1.0"
   "mach0.1|pore-velocity Mach ~0.1 at 0.9 i_cr (tau 0.625)|--set tau=0.625 --stages 0.5,0.9"
@@ -28,6 +30,7 @@ table="$out/stability.md"
 } > "$table.tmp"
 for c in "${cases[@]}"; do
   IFS='|' read -r name what args <<< "$c"
+  [ "$only" != "  " ] && [[ "$only" != *" $name "* ]] && continue
   log="$out/$name.log"
   echo "[stability] $name: $what" >&2
   t0=$(date +%s)
@@ -42,7 +45,7 @@ for c in "${cases[@]}"; do
     [ -n "$warn" ] && outcome="$outcome; $warn"
   else
     msg=$(grep -m1 -E '\[column\] (stopped|error)' "$log" | sed 's/|/\//g' | cut -c1-160)
-    diag=$(grep -m1 -E '^(lbm|Coupler|RuntimeError)' "$log" | sed 's/|/\//g' | cut -c1-200)
+    diag=$(grep -m1 -E '^(lbm: [^w]|Coupler)' "$log" | sed 's/|/\//g' | cut -c1-200)
     outcome="stopped (exit $rc): ${diag:-$msg}"
   fi
   echo "| $name | $what | $outcome | ${nsub:--} | $wall |" >> "$table.tmp"

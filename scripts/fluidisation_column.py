@@ -196,10 +196,18 @@ def derived(p):
     vs = p["n_grains"] * curve.mean_volume()
     h_bed = vs / (0.60 * L * L)                      # expected bed height (porosity ~0.40)
     n_pl = int(math.ceil(p["plenum_dmax"] * curve.d_max / dx))
+    d = dict(curve=curve, dx=dx, L=L, n_lat=n_lat, h_bed_est=h_bed, z_lo=-n_pl * dx,
+             dt_lbm=(p["tau"] - 0.5) * dx * dx / (3 * p["nu_f"]))
+    set_height(p, d, h_bed)
+    return d
+
+
+def set_height(p, d, h_bed):
+    """Top sieve at (1 + headroom) x the bed height (estimated, then the settled one), lattice 2 cells above."""
+    dx = d["dx"]
     n_top = int(math.ceil(h_bed * (1 + p["headroom"]) / dx)) + 2
-    return dict(curve=curve, dx=dx, L=L, n_lat=n_lat, h_bed_est=h_bed, z_lo=-n_pl * dx, z_hi=n_top * dx,
-                z_sieve=(n_top - 2) * dx, cells=n_lat * n_lat * (n_pl + n_top),
-                dt_lbm=(p["tau"] - 0.5) * dx * dx / (3 * p["nu_f"]))
+    d.update(z_hi=n_top * dx, z_sieve=(n_top - 2) * dx,
+             cells=d["n_lat"] ** 2 * (int(round(-d["z_lo"] / dx)) + n_top))
 
 
 def dem_dt_estimate(p, curve):
@@ -455,6 +463,7 @@ def run(a):
             meta = json.load(f)
         p = meta["params"]
         d = derived(p)
+        d.update(z_hi=meta["z_hi"], z_sieve=meta["z_sieve"])
         O.load(os.path.join(out, "checkpoint", "scene.bin.gz"))
         ids = meta["ids"]
         engines(p, p["damping_wet"])
@@ -480,11 +489,9 @@ def run(a):
         dry = [dry_equilibrium(p, ids, "deposition (mu = 0)", prog)]
         set_friction(p, ids)
         dry.append(dry_equilibrium(p, ids, "friction mu = %.2g" % p["mu"], prog))
-        O.bodies.append(utils.wall((0, 0, d["z_sieve"]), axis=2, sense=-1, material=O.materials[1]))
         pos, r = grain_arrays(ids)
-        if float(np.max(pos[:, 2] + r)) >= d["z_sieve"]:
-            raise ColumnError("the settled bed (top %.4g m) reaches the top sieve at %.4g m: raise 'headroom'"
-                              % (float(np.max(pos[:, 2] + r)), d["z_sieve"]))
+        set_height(p, d, float(np.max(pos[:, 2] + r)))  # the settled bed, not the estimate
+        O.bodies.append(utils.wall((0, 0, d["z_sieve"]), axis=2, sense=-1, material=O.materials[1]))
         O.engines[-1].damping = p["damping_wet"]
         dt_dem = O.dt
         eng = make_engine(p, d, ids, dt_dem)
@@ -494,7 +501,8 @@ def run(a):
         row = coupled_stage(p, eng, ids, "hydrostatic", 0.0, 0.0, prog)
         n, h = porosity(ids, d["L"])
         gs = p["rho_s"] / p["rho_f"]
-        meta = dict(params=p, paper=PAPER_VALUES, ids=ids, dt_dem=dt_dem, n_sub=eng.n_sub, porosity=n, bed_height=h, Gs=gs,
+        meta = dict(params=p, paper=PAPER_VALUES, ids=ids, dt_dem=dt_dem, z_hi=d["z_hi"], z_sieve=d["z_sieve"],
+                    grid=list(eng.coupler.grid_size), n_sub=eng.n_sub, porosity=n, bed_height=h, Gs=gs,
                     i_cr_terzaghi=(gs - 1) * (1 - n), dry=dry, completed=0, rows=[row],
                     snapshots=[snapshot(out, eng, d, 0, "hydrostatic")])
         print("[column] hydrostatic: porosity %.4f over the bed height %.4g mm -> Terzaghi i_cr = %.4f"

@@ -2,11 +2,14 @@
 """The fluidisation column: a saturated soil sample under a rising upward hydraulic gradient.
 
 usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|test] [--out DIR] [--yes]
-           [--stages f1,f2,..] [--psd FILE] [--set KEY=VALUE ...] [--stop-after K] [--resume DIR]
+           [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
+           [--stop-after K] [--resume DIR]
 
 Stages (each printed with progress on stderr):
   1. sample: polydisperse spheres from a sieve curve (--psd FILE: size mm, percent finer by mass; a
-     sand-like curve is built in) in a box of rigid frictional walls, lateral size >= 12 d_max;
+     sand-like curve is built in; or --packing: the grains of a snapshot, e.g. a LIGGGHTS packing after
+     `fluidise convert`, in a column as wide as its box) in a box of rigid frictional walls, lateral
+     size >= 12 d_max;
   2. gravity deposition with mu = 0 until equilibrium (unbalanced force below a tolerance and the
      contact count stable over a window), then mu = 0.3 on all contacts and re-equilibrate;
   3. saturation: fluid at rest (PSM lattice), buoyancy on, re-equilibrate -> snapshot "hydrostatic";
@@ -127,7 +130,8 @@ class ColumnError(RuntimeError):
 
 # ---- command line -------------------------------------------------------------------------------
 def parse_args(argv):
-    a = dict(preset="demo", out=None, yes=False, stages=None, psd=None, sets=[], stop_after=None, resume=None)
+    a = dict(preset="demo", out=None, yes=False, stages=None, psd=None, sets=[], stop_after=None, resume=None,
+             packing=None)
     it = iter(argv)
     for tok in it:
         try:
@@ -141,6 +145,8 @@ def parse_args(argv):
                 a["stages"] = [float(x) for x in next(it).split(",")]
             elif tok == "--psd":
                 a["psd"] = next(it)
+            elif tok == "--packing":
+                a["packing"] = next(it)
             elif tok == "--set":
                 a["sets"].append(next(it))
             elif tok == "--stop-after":
@@ -178,6 +184,8 @@ def build_params(a):
     if a["psd"]:
         curve = SieveCurve.read(a["psd"])
         p["psd_mm"] = [(d * 1e3, q) for d, q in zip(curve.sizes, curve.percent)]
+    if a.get("packing"):
+        packing_params(p, a["packing"])
     if not (p["tau"] > 0.5):
         raise ColumnError("parameter tau = %g must exceed 1/2 (the lattice viscosity (tau - 1/2)/3 must be > 0)"
                           % p["tau"])
@@ -185,6 +193,33 @@ def build_params(a):
         print("[column] warning: lateral size %.1f d_max is below the paper's 12 d_max" % p["lateral_dmax"],
               file=sys.stderr)
     return p
+
+
+def packing_params(p, path):
+    """Sample from a schema-v1 snapshot (a LIGGGHTS packing goes through `fluidise convert` first): its
+    grains (positions relative to the box's lower corner), their mass-based sieve curve and the box width."""
+    from fluidise.snapshot import read_snapshot
+    s = read_snapshot(path)
+    r = np.asarray(s["radius"], dtype=float)
+    if len(r) == 0:
+        raise ColumnError("--packing %s: the snapshot has no particles" % path)
+    lx = s["box_max"][0] - s["box_min"][0]
+    ly = s["box_max"][1] - s["box_min"][1]
+    if abs(lx - ly) > 1e-6 * max(lx, ly):
+        raise ColumnError("--packing %s: the column is square, but the box is %.6g x %.6g m" % (path, lx, ly))
+    d = 2 * r
+    dmin, dmax = float(d.min()), float(d.max())
+    if dmax < 1.001 * dmin:
+        p["psd_mm"] = [(dmin * 1e3, 0), (dmin * 1.001e3, 100)]
+    else:
+        sizes = np.geomspace(dmin, dmax, 6)
+        m = d ** 3
+        pct = [0.0] + [100 * float(m[d <= x].sum() / m.sum()) for x in sizes[1:-1]] + [100.0]
+        p["psd_mm"] = [(float(x) * 1e3, q) for x, q in zip(sizes, pct)]
+    p["n_grains"] = len(r)
+    p["lateral_dmax"] = lx / dmax
+    p["packing"] = dict(path=os.path.abspath(path), position=(np.asarray(s["position"]) -
+                                                             np.asarray(s["box_min"])).tolist(), radius=r.tolist())
 
 
 # ---- geometry and derived quantities -------------------------------------------------------------
@@ -236,6 +271,8 @@ def build_scene(p, d):
     walls = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
                                         frictionAngle=0.0, label="walls"))
     L, curve = d["L"], d["curve"]
+    if p.get("packing"):
+        return packing_scene(p, d, grains, walls)
     sizes, cumm = curve.yade_psd()
     sp = pack.SpherePack()
     h_cloud = 2.2 * d["h_bed_est"] + 2 * curve.d_max
@@ -254,6 +291,22 @@ def build_scene(p, d):
     engines(p, p["damping"])
     O.dt = dem_dt_estimate(p, curve)
     return list(ids)
+
+
+def packing_scene(p, d, grains, walls):
+    """The grains of --packing at their positions, in the column's walls (the deposition then settles them)."""
+    ids = [O.bodies.append(utils.sphere(tuple(x), rad, material=grains))
+           for x, rad in zip(p["packing"]["position"], p["packing"]["radius"])]
+    L = d["L"]
+    for w in (utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
+              utils.wall((L, 0, 0), axis=0, sense=-1, material=walls),
+              utils.wall((0, 0, 0), axis=1, sense=1, material=walls),
+              utils.wall((0, L, 0), axis=1, sense=-1, material=walls),
+              utils.wall((0, 0, 0), axis=2, sense=1, material=walls)):
+        O.bodies.append(w)
+    engines(p, p["damping"])
+    O.dt = dem_dt_estimate(p, d["curve"])
+    return ids
 
 
 def engines(p, damping):

@@ -16,11 +16,14 @@ add_test(NAME column_physics
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py ${dir}/unbroken)
 add_test(NAME column_resume_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py compare ${dir}/unbroken ${dir}/resumed)
+add_test(NAME column_from_packing
+         COMMAND sh -c "rm -rf '${dir}/from-packing' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --packing '${dir}/unbroken/snapshots/00_hydrostatic.h5' --stop-after 0 --out '${dir}/from-packing' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_from_packing.py' '${dir}/unbroken' '${dir}/from-packing'")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
+set_tests_properties(column_from_packing PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
-set_tests_properties(column_run column_resume_run column_physics column_resume_compare PROPERTIES
+set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)

@@ -265,38 +265,13 @@ def estimate(p, d):
 
 # ---- DEM scene ----------------------------------------------------------------------------------
 def build_scene(p, d):
+    """Grains (a deposition cloud from the sieve curve, or --packing) inside the walls of the column."""
     O.reset()
     grains = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
                                          frictionAngle=0.0, label="grains"))
     walls = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
                                         frictionAngle=0.0, label="walls"))
-    L, curve = d["L"], d["curve"]
-    if p.get("packing"):
-        return packing_scene(p, d, grains, walls)
-    sizes, cumm = curve.yade_psd()
-    sp = pack.SpherePack()
-    h_cloud = 2.2 * d["h_bed_est"] + 2 * curve.d_max
-    made = sp.makeCloud((0, 0, 0), (L, L, h_cloud), psdSizes=sizes, psdCumm=cumm, distributeMass=True,
-                        num=p["n_grains"], seed=p["seed"])
-    if made < p["n_grains"]:
-        raise ColumnError("deposition cloud: only %d of %d grains fit in %.4g x %.4g x %.4g m (raise n_grains' "
-                          "box or lower n_grains)" % (made, p["n_grains"], L, L, h_cloud))
-    ids = sp.toSimulation(material=grains)
-    for w in (utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
-              utils.wall((L, 0, 0), axis=0, sense=-1, material=walls),
-              utils.wall((0, 0, 0), axis=1, sense=1, material=walls),
-              utils.wall((0, L, 0), axis=1, sense=-1, material=walls),
-              utils.wall((0, 0, 0), axis=2, sense=1, material=walls)):
-        O.bodies.append(w)
-    engines(p, p["damping"])
-    O.dt = dem_dt_estimate(p, curve)
-    return list(ids)
-
-
-def packing_scene(p, d, grains, walls):
-    """The grains of --packing at their positions, in the column's walls (the deposition then settles them)."""
-    ids = [O.bodies.append(utils.sphere(tuple(x), rad, material=grains))
-           for x, rad in zip(p["packing"]["position"], p["packing"]["radius"])]
+    ids = packing_grains(p, grains) if p.get("packing") else cloud_grains(p, d, grains)
     L = d["L"]
     for w in (utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
               utils.wall((L, 0, 0), axis=0, sense=-1, material=walls),
@@ -307,6 +282,26 @@ def packing_scene(p, d, grains, walls):
     engines(p, p["damping"])
     O.dt = dem_dt_estimate(p, d["curve"])
     return ids
+
+
+def cloud_grains(p, d, material):
+    """A random cloud with the sieve curve's mass distribution, ~2 bed heights tall, to deposit."""
+    L, curve = d["L"], d["curve"]
+    sizes, cumm = curve.yade_psd()
+    sp = pack.SpherePack()
+    h_cloud = 2.2 * d["h_bed_est"] + 2 * curve.d_max
+    made = sp.makeCloud((0, 0, 0), (L, L, h_cloud), psdSizes=sizes, psdCumm=cumm, distributeMass=True,
+                        num=p["n_grains"], seed=p["seed"])
+    if made < p["n_grains"]:
+        raise ColumnError("deposition cloud: only %d of %d grains fit in %.4g x %.4g x %.4g m (raise n_grains' "
+                          "box or lower n_grains)" % (made, p["n_grains"], L, L, h_cloud))
+    return list(sp.toSimulation(material=material))
+
+
+def packing_grains(p, material):
+    """The grains of --packing at their positions (the deposition then settles them)."""
+    return [O.bodies.append(utils.sphere(tuple(x), rad, material=material))
+            for x, rad in zip(p["packing"]["position"], p["packing"]["radius"])]
 
 
 def engines(p, damping):
@@ -420,14 +415,13 @@ def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None, G_prev=0.0)
     ma_max, samples = 0.0, 0
     py0 = dict(eng.timings)
     eng.coupler.reset_timings()
-    states = eng._states
     while True:
         done = eng.coupler.lbm_step - step0
         if done < p["ramp_lbm"]:
             apply((done + 0.5 * p["chunk_lbm"]) / p["ramp_lbm"])
         eng.advance(p["chunk_lbm"])
         q = mean_discharge(eng)
-        v = float(np.mean([s.vel.norm() for s in states]))
+        v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
         samples += 1

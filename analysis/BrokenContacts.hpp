@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "ContactNetwork.hpp"
@@ -32,10 +33,14 @@ public:
 
     const Result& getLayer(int layer) const { return groups_.at(layer - 1); } //!< layer 1..n_L
     const Result& getBed() const { return groups_.back(); }                   //!< whole bed
+    //! Per particle index of the current network: how many of the reference's contacts of that particle
+    //! (every reference contact, in a layer or not) are broken now; 0 for a particle absent from the reference.
+    const std::vector<std::uint32_t>& getBrokenOf() const { return brokenOf_; }
 
 private:
     Params params_;
     std::vector<Result> groups_;
+    std::vector<std::uint32_t> brokenOf_;
 };
 
 } // namespace analysis

@@ -11,7 +11,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(analysis STATIC
   ContactNetwork.cpp LayerBinning.cpp CoordinationNumber.cpp StableFraction.cpp SlidingIndex.cpp
   ConstraintRatio.cpp BrokenContacts.cpp Stress.cpp VoidRatio.cpp HydraulicGradient.cpp
-  CriticalOnset.cpp LayerTable.cpp LayerAnalysis.cpp)
+  CriticalOnset.cpp LayerTable.cpp LayerAnalysis.cpp
+  export/VtkXml.cpp export/SnapshotViews.cpp)
 target_include_directories(analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(analysis PUBLIC snapshot Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fluidise_warnings)
 
@@ -19,7 +20,7 @@ target_link_libraries(analysis PUBLIC snapshot Eigen3::Eigen PRIVATE nlohmann_js
 if(TARGET importers)
   find_package(Boost REQUIRED COMPONENTS program_options)
   add_executable(fluidise cli/main.cpp cli/AnalyseCommand.cpp cli/InfoCommand.cpp cli/ConvertCommand.cpp
-                 cli/CliSupport.cpp)
+                 cli/ExportCommand.cpp cli/CliSupport.cpp)
   target_link_libraries(fluidise PRIVATE analysis importers Boost::program_options fluidise_warnings)
   install(TARGETS fluidise RUNTIME DESTINATION bin) # `cmake --install build`: /usr/local/bin/fluidise
 endif()

@@ -19,6 +19,12 @@ snapshot::Vec3 minimumImage(const snapshot::Vec3& a, const snapshot::Vec3& b, co
     return d;
 }
 
+double compressiveNormalForce(const snapshot::Contacts& contacts, std::size_t c) {
+    const auto& F = contacts.forceNormal[c];
+    const auto& nv = contacts.normal[c];
+    return -(F[0] * nv[0] + F[1] * nv[1] + F[2] * nv[2]);
+}
+
 ContactNetwork::ContactNetwork(const snapshot::Snapshot& snap) : snap_(&snap) {
     const auto& parts = snap.particles;
     const auto& cts = snap.contacts;
@@ -54,9 +60,7 @@ ContactNetwork::ContactNetwork(const snapshot::Snapshot& snap) : snap_(&snap) {
             ++numWall_;
             continue;
         }
-        const auto& F = cts.forceNormal[c];
-        const auto& nv = cts.normal[c];
-        const double fn = -(F[0] * nv[0] + F[1] * nv[1] + F[2] * nv[2]);
+        const double fn = compressiveNormalForce(cts, c);
         if (!(fn > 0.0)) continue;
         const std::int64_t a = indexOf(cts.id1[c]);
         const std::int64_t b = indexOf(cts.id2[c]);

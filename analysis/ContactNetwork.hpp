@@ -62,6 +62,11 @@ private:
     std::vector<std::pair<std::int64_t, std::uint32_t>> sorted_;
 };
 
+//! Compressive normal force of snapshot contact row \p c, fn = -F_n . n [N] (positive in compression;
+//! F_n the normal force on id1, n the unit normal from id1 to id2). The network keeps the
+//! particle-particle rows with fn > 0.
+double compressiveNormalForce(const snapshot::Contacts& contacts, std::size_t c);
+
 //! Minimum-image difference a - b on the periodic axes of \p domain.
 snapshot::Vec3 minimumImage(const snapshot::Vec3& a, const snapshot::Vec3& b, const snapshot::Domain& domain);
 

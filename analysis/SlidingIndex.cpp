@@ -42,10 +42,11 @@ void SlidingIndex::compute(const ContactNetwork& net, const LayerBinning& bins) 
                 ++r.histogram[bin];
             }
         if (r.incidences == 0) {
-            r.Sc = r.SiMean = r.SiMax = r.ScStrong = r.ScWeak = nan;
+            r.Sc = r.SiMean = r.SiMax = r.ScStrong = r.ScWeak = r.meanFn = nan;
             return;
         }
         const double meanFn = sumFn / r.incidences;
+        r.meanFn = meanFn;
         std::size_t strongSliding = 0, weakSliding = 0;
         for (const std::uint32_t* it = b; it != e; ++it)
             for (const std::uint32_t* k = net.begin(*it); k != net.end(*it); ++k) {

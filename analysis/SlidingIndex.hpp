@@ -28,6 +28,7 @@ public:
         std::size_t sliding = 0;              //!< sliding incidences
         double Sc = 0.0;                      //!< sliding / incidences (NaN when none)
         double SiMean = 0.0, SiMax = 0.0;     //!< over the incidences (NaN when none)
+        double meanFn = 0.0;                  //!< mean f_n over the incidences, the strong/weak threshold [N] (NaN when none)
         std::size_t strong = 0, weak = 0;     //!< incidences with f_n above / not above the mean
         double ScStrong = 0.0, ScWeak = 0.0;  //!< sliding fraction of the strong / weak incidences
         std::vector<std::size_t> histogram;   //!< incidences per Si bin

@@ -26,6 +26,8 @@ public:
     StableFraction() : StableFraction(Params{}) {}
     explicit StableFraction(const Params& params) : params_(params) {}
     void compute(const ContactNetwork& net, const LayerBinning& bins);
+    //! True when particle index p of \p net is stable (n_c >= minContacts).
+    bool isStable(const ContactNetwork& net, std::size_t p) const { return net.count(p) >= params_.minContacts; }
 
     const Result& getLayer(int layer) const { return groups_.at(layer - 1); } //!< layer 1..n_L
     const Result& getBed() const { return groups_.back(); }                   //!< whole bed

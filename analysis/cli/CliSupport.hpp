@@ -48,6 +48,31 @@ std::vector<double> parseNumbers(const std::string& name, const std::string& tex
 //! Throws InputError naming the file when it cannot be written.
 void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+//! All-or-nothing output of several files: stage() writes each to a temporary name in its folder,
+//! commit() renames them all into place. Until commit(), the destination files are untouched; a
+//! StagedFiles destroyed without commit() (an error) removes its temporaries, and the folders it was
+//! asked to create if they are then empty. Errors throw InputError naming the file.
+class StagedFiles {
+public:
+    StagedFiles() = default;
+    ~StagedFiles();
+    StagedFiles(const StagedFiles&) = delete;
+    StagedFiles& operator=(const StagedFiles&) = delete;
+
+    //! Creates folder \p dir and its missing parents (removed again, when empty, unless committed).
+    //! Throws InputError when \p dir exists and is not a folder or cannot be created.
+    void createFolder(const std::string& dir);
+    //! Writes \p path's future content to its temporary file.
+    void stage(const std::string& path, const std::function<void(std::ostream&)>& write);
+    //! Renames every staged file into place, in staging order.
+    void commit();
+
+private:
+    std::vector<std::pair<std::string, std::string>> files_; //!< (temporary, destination)
+    std::vector<std::string> createdFolders_;                //!< deepest last
+    bool committed_ = false;
+};
+
 //! Runs a subcommand body, printing "fluidise <cmd>: <message>" on stderr and mapping the error kind
 //! to the exit code (UsageError 2; InputError, snapshot/import errors, std::exception 1).
 int guarded(const std::string& command, const std::function<int()>& body);
@@ -55,5 +80,6 @@ int guarded(const std::string& command, const std::function<int()>& body);
 int runAnalyse(int argc, char** argv); //!< `fluidise analyse`
 int runInfo(int argc, char** argv);    //!< `fluidise info`
 int runConvert(int argc, char** argv); //!< `fluidise convert`
+int runExport(int argc, char** argv);  //!< `fluidise export`
 
 } // namespace cli

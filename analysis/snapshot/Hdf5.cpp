@@ -44,6 +44,18 @@ std::string shapeText(const std::vector<hsize_t>& dims) {
     return s + ")";
 }
 
+// Refuses a dataset whose stored bytes are implausibly few for \p bytes of logical data (a corrupted
+// header must not make us allocate more than kMaxExpansion times what the file holds).
+void checkStorage(hid_t d, const std::string& file, const std::string& obj, hsize_t bytes,
+                  const std::vector<hsize_t>& dims) {
+    if (bytes == 0) return;
+    const hsize_t stored = H5Dget_storage_size(d);
+    if (stored == 0) fail(file, obj, "no data stored");
+    if (bytes > stored * kMaxExpansion + kExpansionSlack)
+        fail(file, obj, "stored size (" + std::to_string(stored) + " bytes) too small for shape " + shapeText(dims) +
+                            " (corrupted file?)");
+}
+
 // Opens dataset NAME and checks its type class, rank and column count; returns the row count.
 Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, std::size_t& rows) {
     const std::string obj = r.object(name);
@@ -64,15 +76,32 @@ Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, s
     if (!ok) fail(r.file, obj, "wrong shape: expected " + expected + ", found " + shapeText(dims));
     const hsize_t width = cols == 0 ? 1 : static_cast<hsize_t>(cols);
     if (dims[0] > std::numeric_limits<std::size_t>::max() / (8 * width)) fail(r.file, obj, "too many rows");
-    const hsize_t bytes = dims[0] * width * 8;
-    if (bytes > 0) {
-        const hsize_t stored = H5Dget_storage_size(d.get());
-        if (stored == 0) fail(r.file, obj, "no data stored");
-        if (bytes > stored * kMaxExpansion + kExpansionSlack)
-            fail(r.file, obj, "stored size (" + std::to_string(stored) + " bytes) too small for shape " +
-                                  shapeText(dims) + " (corrupted file?)");
-    }
+    checkStorage(d.get(), r.file, obj, dims[0] * width * 8, dims);
     rows = static_cast<std::size_t>(dims[0]);
+    return d;
+}
+
+// Opens float dataset NAME and checks that its shape is exactly \p expected.
+Handle openFloatShape(const Reader& r, const char* name, const std::vector<hsize_t>& expected) {
+    const std::string obj = r.object(name);
+    if (!r.hasLink(name)) fail(r.file, obj, "missing dataset");
+    Handle d(H5Dopen2(r.loc, name, H5P_DEFAULT), H5Dclose);
+    if (!d.valid()) fail(r.file, obj, "cannot open as a dataset");
+    Handle t(H5Dget_type(d.get()), H5Tclose);
+    if (!t.valid()) fail(r.file, obj, "unreadable datatype");
+    const H5T_class_t got = H5Tget_class(t.get());
+    if (got != H5T_FLOAT) fail(r.file, obj, std::string("wrong type: expected float, found ") + className(got));
+    Handle s(H5Dget_space(d.get()), H5Sclose);
+    if (!s.valid()) fail(r.file, obj, "unreadable dataspace");
+    const std::vector<hsize_t> dims = shapeOf(s.get(), r.file, obj);
+    if (dims != expected)
+        fail(r.file, obj, "wrong shape: expected " + shapeText(expected) + ", found " + shapeText(dims));
+    hsize_t count = 1;
+    for (const hsize_t n : dims) {
+        if (n != 0 && count > std::numeric_limits<std::size_t>::max() / (4 * n)) fail(r.file, obj, "too many values");
+        count *= n;
+    }
+    checkStorage(d.get(), r.file, obj, count * 4, dims);
     return d;
 }
 
@@ -161,6 +190,18 @@ std::vector<std::int64_t> Reader::int64s(const char* name) const {
     return out;
 }
 
+std::vector<float> Reader::floats(const char* name, const std::vector<std::size_t>& shape) const {
+    const std::vector<hsize_t> expected(shape.begin(), shape.end());
+    Handle d = openFloatShape(*this, name, expected);
+    std::size_t count = 1;
+    for (const std::size_t n : shape) count *= n;
+    std::vector<float> out(count);
+    if (!out.empty())
+        check(H5Dread(d.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), file, object(name),
+              "cannot read data (corrupted file?)");
+    return out;
+}
+
 std::vector<double> Reader::doubleAttr(const char* name, std::size_t count) const {
     Handle a = openAttr(*this, name, H5T_FLOAT, count);
     std::vector<double> out(count);
@@ -224,6 +265,35 @@ void Writer::int64s(const char* name, const std::int64_t* data, std::size_t rows
     if (!d.valid()) fail(file, obj, "cannot create dataset");
     if (rows > 0)
         check(H5Dwrite(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file, obj, "cannot write");
+    check(d.close(), file, obj, "cannot close dataset");
+}
+
+void Writer::floatsCompressed(const char* name, const float* data, const std::vector<std::size_t>& shape) const {
+    const std::string obj = (path == "/" ? "/" : path + "/") + name;
+    const std::vector<hsize_t> dims(shape.begin(), shape.end());
+    hsize_t count = 1;
+    for (const hsize_t n : dims) count *= n;
+    if (dims.empty() || count == 0) fail(file, obj, "cannot write an empty compressed field");
+    // chunks of at most 2^18 values (1 MiB): halve the leading dimensions until the chunk fits
+    std::vector<hsize_t> chunk = dims;
+    for (std::size_t a = 0; a < chunk.size(); ++a) {
+        hsize_t total = 1;
+        for (const hsize_t n : chunk) total *= n;
+        while (total > (hsize_t{1} << 18) && chunk[a] > 1) {
+            total = total / chunk[a] * ((chunk[a] + 1) / 2);
+            chunk[a] = (chunk[a] + 1) / 2;
+        }
+    }
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) fail(file, obj, "this HDF5 library has no deflate filter");
+    Handle s(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+    if (!s.valid()) fail(file, obj, "cannot create dataspace");
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    if (!dcpl.valid() || H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+        H5Pset_shuffle(dcpl.get()) < 0 || H5Pset_deflate(dcpl.get(), 4) < 0)
+        fail(file, obj, "cannot set up chunked deflate compression");
+    Handle d(H5Dcreate2(loc, name, H5T_NATIVE_FLOAT, s.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+    if (!d.valid()) fail(file, obj, "cannot create dataset");
+    check(H5Dwrite(d.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), file, obj, "cannot write");
     check(d.close(), file, obj, "cannot close dataset");
 }
 

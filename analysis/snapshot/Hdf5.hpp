@@ -66,6 +66,8 @@ struct Reader {
     std::vector<double> doubles(const char* name, int cols, std::size_t& rows) const;
     //! (N) dataset of integers, read as int64.
     std::vector<std::int64_t> int64s(const char* name) const;
+    //! Float dataset of exactly \p shape (any rank), read as native float, row-major.
+    std::vector<float> floats(const char* name, const std::vector<std::size_t>& shape) const;
 
     std::vector<double> doubleAttr(const char* name, std::size_t count) const; //!< scalar (count 1) or (count)
     std::vector<std::int64_t> intAttr(const char* name, std::size_t count) const; //!< integer class
@@ -80,6 +82,8 @@ struct Writer {
 
     void doubles(const char* name, const double* data, std::size_t rows, int cols) const;
     void int64s(const char* name, const std::int64_t* data, std::size_t rows) const;
+    //! float32 dataset of \p shape (row-major \p data), chunked, shuffled and deflate-compressed.
+    void floatsCompressed(const char* name, const float* data, const std::vector<std::size_t>& shape) const;
     void doubleAttr(const char* name, const double* data, std::size_t count, bool scalar) const;
     void intAttr(const char* name, const int* data, std::size_t count, bool scalar) const;
     void int64Attr(const char* name, std::int64_t value) const;

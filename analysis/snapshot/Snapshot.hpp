@@ -53,6 +53,26 @@ struct Contacts {
     void reserve(std::size_t m); //!< reserves m contacts in every array
 };
 
+//! Optional 3D fields of the pore fluid on the lattice (/fluid/field), single precision, SI. Arrays are
+//! row-major over (nx, ny, nz) as in the file: cell (i, j, k) at index(i, j, k) = (i ny + j) nz + k, z
+//! fastest; velocity holds 3 values per cell. Point (i, j, k) is the centre of lattice cell (i, j, k):
+//! origin + spacing (i, j, k).
+struct FluidField {
+    Vec3 origin{0, 0, 0};                  //!< centre of cell (0, 0, 0) [m]
+    double spacing = 0.0;                  //!< lattice spacing dx [m] (cubic cells)
+    std::array<std::int64_t, 3> size{0, 0, 0}; //!< nx, ny, nz
+    std::vector<float> velocity;           //!< (nx, ny, nz, 3) fluid velocity [m/s]
+    std::vector<float> pressure;           //!< (nx, ny, nz) excess pore pressure [Pa] (as /fluid/pressure)
+    std::vector<float> solidFraction;      //!< (nx, ny, nz) PSM solid fraction eps [-] (> 1 where grains overlap)
+
+    //! nx ny nz.
+    std::size_t cells() const { return static_cast<std::size_t>(size[0] * size[1] * size[2]); }
+    //! Index of cell (i, j, k) in pressure and solidFraction (times 3 in velocity).
+    std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
+        return static_cast<std::size_t>((i * size[1] + j) * size[2] + k);
+    }
+};
+
 //! Optional horizontal-slice profile of the pore fluid.
 struct Fluid {
     std::vector<double> profileZ;          //!< slice centres [m], increasing
@@ -64,6 +84,7 @@ struct Fluid {
     double outletPressure = 0.0;           //!< excess pressure at the outlet (top) [Pa]
     double dx = 0.0;                       //!< lattice spacing [m]
     double dt = 0.0;                       //!< LBM time step [s]
+    std::optional<FluidField> field;       //!< 3D fields, present when the file has /fluid/field
 };
 
 //! One snapshot: the state of the grains (and optionally of the fluid) at one time.

@@ -138,6 +138,29 @@ void readContacts(const h5::Reader& r, Contacts& c) {
     c.friction = readScalars(r, sc::kFriction, m, sc::kId1);
 }
 
+// /fluid/field: attributes first (they give the shape every dataset must have), then the datasets.
+FluidField readField(const h5::Reader& fluid) {
+    Handle g(H5Gopen2(fluid.loc, sc::kField, H5P_DEFAULT), H5Gclose);
+    if (!g.valid()) fail(fluid.file, sc::kFieldPath, "cannot open as a group");
+    const h5::Reader r{fluid.file, g.get(), sc::kFieldPath};
+    FluidField f;
+    f.origin = attr3(r, sc::kAttrOrigin);
+    f.spacing = r.doubleAttr(sc::kAttrSpacing, 1)[0];
+    const std::vector<std::int64_t> n = r.intAttr(sc::kAttrSize, 3);
+    for (int a = 0; a < 3; ++a)
+        if (n[a] < 1 || n[a] > kMaxFieldExtent)
+            fail(r.file, r.attrObject(sc::kAttrSize),
+                 "each of nx, ny, nz must be in [1, " + std::to_string(kMaxFieldExtent) + "], got " + std::to_string(n[a]));
+    if (n[0] * n[1] > kMaxFieldCells / n[2])
+        fail(r.file, r.attrObject(sc::kAttrSize), "more than " + std::to_string(kMaxFieldCells) + " cells");
+    f.size = {n[0], n[1], n[2]};
+    const std::vector<std::size_t> shape{std::size_t(n[0]), std::size_t(n[1]), std::size_t(n[2])};
+    f.velocity = r.floats(sc::kFieldVelocity, {shape[0], shape[1], shape[2], 3});
+    f.pressure = r.floats(sc::kFieldPressure, shape);
+    f.solidFraction = r.floats(sc::kFieldSolidFraction, shape);
+    return f;
+}
+
 Fluid readFluid(const h5::Reader& r) {
     Fluid f;
     std::size_t k = 0;
@@ -150,6 +173,7 @@ Fluid readFluid(const h5::Reader& r) {
     f.outletPressure = r.doubleAttr(sc::kAttrOutletPressure, 1)[0];
     f.dx = r.doubleAttr(sc::kAttrDx, 1)[0];
     f.dt = r.doubleAttr(sc::kAttrDt, 1)[0];
+    if (r.hasLink(sc::kField)) f.field = readField(r);
     return f;
 }
 
@@ -159,6 +183,20 @@ Handle createGroup(const std::string& file, hid_t f, const char* name) {
     Handle g(H5Gcreate2(f, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!g.valid()) fail(file, name, "cannot create group");
     return g;
+}
+
+void writeField(const std::string& file, hid_t fluid, const FluidField& fd) {
+    Handle g(H5Gcreate2(fluid, sc::kField, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.valid()) fail(file, sc::kFieldPath, "cannot create group");
+    const h5::Writer w{file, g.get(), sc::kFieldPath};
+    w.doubleAttr(sc::kAttrOrigin, fd.origin.data(), 3, false);
+    w.doubleAttr(sc::kAttrSpacing, &fd.spacing, 1, true);
+    const int size[3] = {int(fd.size[0]), int(fd.size[1]), int(fd.size[2])};
+    w.intAttr(sc::kAttrSize, size, 3, false);
+    const std::vector<std::size_t> shape{std::size_t(fd.size[0]), std::size_t(fd.size[1]), std::size_t(fd.size[2])};
+    w.floatsCompressed(sc::kFieldVelocity, fd.velocity.data(), {shape[0], shape[1], shape[2], 3});
+    w.floatsCompressed(sc::kFieldPressure, fd.pressure.data(), shape);
+    w.floatsCompressed(sc::kFieldSolidFraction, fd.solidFraction.data(), shape);
 }
 
 void writeAll(const std::string& file, hid_t f, const Snapshot& s) {
@@ -218,6 +256,7 @@ void writeAll(const std::string& file, hid_t f, const Snapshot& s) {
         w.doubleAttr(sc::kAttrOutletPressure, &fl.outletPressure, 1, true);
         w.doubleAttr(sc::kAttrDx, &fl.dx, 1, true);
         w.doubleAttr(sc::kAttrDt, &fl.dt, 1, true);
+        if (fl.field) writeField(file, g.get(), *fl.field);
     }
 }
 

@@ -3,6 +3,7 @@
     \brief Read, write and validate HDF5 snapshots (schema v1, DESIGN.md "Snapshot format"). */
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -19,12 +20,17 @@ public:
 //! A contact normal n is accepted as unit when | |n| - 1 | <= this (absolute).
 inline constexpr double kUnitNormalTolerance = 1e-6;
 
+//! Largest accepted extent nx, ny or nz of /fluid/field, and largest cell count nx ny nz.
+inline constexpr std::int64_t kMaxFieldExtent = 2147483647;
+inline constexpr std::int64_t kMaxFieldCells = std::int64_t{1} << 32;
+
 //! Reads and validates a snapshot file. Throws SnapshotError ("FILE: OBJECT: what", OBJECT being
 //! the group, dataset or "attribute NAME of GROUP" at fault); never crashes on a malformed file.
 //! Checks before HDF5 sees the file: a regular file with the HDF5 signature (offset 0 or a user
 //! block at 512, 1024, ...). Then: format == "fluidise-snapshot", schema_version == 1, every group,
-//! dataset and attribute of the schema present (/fluid optional, all of it when present; exactly
-//! one of density, mass) with the right type class (float, integer, string), rank and column
+//! dataset and attribute of the schema present (/fluid optional, all of it when present; /fluid/field
+//! optional inside /fluid, all of it when present, each dataset of the shape its size attribute
+//! gives; exactly one of density, mass) with the right type class (float, integer, string), rank and column
 //! count, row counts equal within /particles, /contacts and /fluid, stored data present and not
 //! implausibly small for the declared shape; then validate(). Float data of any width is converted
 //! to double, integers of up to 64 bits to int64.
@@ -44,6 +50,8 @@ void writeSnapshot(const std::string& path, const Snapshot& snap);
 //! - finite time, box, gravity, positions, velocities, contact points, normals, forces, fluid data;
 //!   box_min < box_max per axis; radii, densities, masses > 0; friction >= 0; rho_f, nu_f > 0;
 //!   dx, dt >= 0; profile_z strictly increasing;
+//! - /fluid/field when present: 1 <= nx, ny, nz <= kMaxFieldExtent, nx ny nz <= kMaxFieldCells, arrays of
+//!   nx ny nz (x3 for velocity) values, spacing > 0, finite origin, finite values, solid fraction >= 0;
 //! - particle ids unique and >= 0 (-1 is the wall id); id1 names a particle, id2 a particle or -1;
 //!   no self-contact;
 //! - unit normals (kUnitNormalTolerance);

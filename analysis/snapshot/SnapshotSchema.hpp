@@ -55,4 +55,14 @@ inline constexpr const char* kAttrOutletPressure = "outlet_pressure";   // [Pa]
 inline constexpr const char* kAttrDx = "dx";                            // [m]
 inline constexpr const char* kAttrDt = "dt";                            // [s]
 
+// /fluid/field (optional inside /fluid): 3D fields on the lattice, float32, deflate-compressed
+inline constexpr const char* kField = "field";                          // the group, child of /fluid
+inline constexpr const char* kFieldPath = "/fluid/field";
+inline constexpr const char* kAttrOrigin = "origin";                    // [m] (3) centre of cell (0,0,0)
+inline constexpr const char* kAttrSpacing = "spacing";                  // [m] scalar
+inline constexpr const char* kAttrSize = "size";                        // (3) integer nx, ny, nz
+inline constexpr const char* kFieldVelocity = "velocity";               // (nx,ny,nz,3) [m/s]
+inline constexpr const char* kFieldPressure = "pressure";               // (nx,ny,nz) [Pa] excess
+inline constexpr const char* kFieldSolidFraction = "solid_fraction";    // (nx,ny,nz) [-]
+
 } // namespace snapshot::schema

@@ -152,6 +152,35 @@ void validateContacts(const Contacts& c, const std::unordered_map<std::int64_t, 
     }
 }
 
+void validateField(const FluidField& f, const std::string& where) {
+    const std::string g = sc::kFieldPath;
+    const auto attr = [&](const char* name) { return std::string("attribute ") + name + " of " + g; };
+    const auto item = [&](const char* name, std::size_t i) { return g + "/" + name + "[" + std::to_string(i) + "]"; };
+    for (int a = 0; a < 3; ++a)
+        if (f.size[a] < 1 || f.size[a] > kMaxFieldExtent)
+            bad(where, attr(sc::kAttrSize), "each of nx, ny, nz must be in [1, " + std::to_string(kMaxFieldExtent) + "]");
+    if (f.size[0] * f.size[1] > kMaxFieldCells / f.size[2])
+        bad(where, attr(sc::kAttrSize), "more than " + std::to_string(kMaxFieldCells) + " cells");
+    if (!finite3(f.origin)) bad(where, attr(sc::kAttrOrigin), "non-finite value");
+    if (!std::isfinite(f.spacing) || !(f.spacing > 0)) bad(where, attr(sc::kAttrSpacing), "must be finite and positive");
+    const std::size_t n = f.cells();
+    const auto sized = [&](const std::vector<float>& v, std::size_t want, const char* name) {
+        if (v.size() != want)
+            bad(where, g + "/" + name,
+                std::to_string(v.size()) + " values, but size gives " + std::to_string(want));
+    };
+    sized(f.velocity, 3 * n, sc::kFieldVelocity);
+    sized(f.pressure, n, sc::kFieldPressure);
+    sized(f.solidFraction, n, sc::kFieldSolidFraction);
+    for (std::size_t i = 0; i < 3 * n; ++i)
+        if (!std::isfinite(f.velocity[i])) bad(where, item(sc::kFieldVelocity, i / 3), "non-finite value");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(f.pressure[i])) bad(where, item(sc::kFieldPressure, i), "non-finite value");
+        if (!std::isfinite(f.solidFraction[i]) || f.solidFraction[i] < 0)
+            bad(where, item(sc::kFieldSolidFraction, i), "must be finite and >= 0");
+    }
+}
+
 void validateFluid(const Fluid& f, const std::string& where) {
     const char* g = sc::kFluid;
     const std::size_t k = f.profileZ.size();
@@ -170,6 +199,7 @@ void validateFluid(const Fluid& f, const std::string& where) {
     if (!std::isfinite(f.outletPressure)) bad(where, attr(sc::kAttrOutletPressure), "non-finite value");
     if (!std::isfinite(f.dx) || f.dx < 0) bad(where, attr(sc::kAttrDx), "must be finite and >= 0");
     if (!std::isfinite(f.dt) || f.dt < 0) bad(where, attr(sc::kAttrDt), "must be finite and >= 0");
+    if (f.field) validateField(*f.field, where);
 }
 
 } // namespace

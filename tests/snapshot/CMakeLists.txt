@@ -5,7 +5,7 @@ find_package(ZLIB REQUIRED)
 
 # unit tests: the broken-file tests edit files with the HDF5 C API, the importer tests write gzip
 fluidise_add_gtest(snapshot_tests
-  SOURCES SnapshotIOTest.cpp SnapshotBrokenFileTest.cpp ValidateTest.cpp
+  SOURCES SnapshotIOTest.cpp SnapshotBrokenFileTest.cpp ValidateTest.cpp FluidFieldTest.cpp
   LIBS snapshot hdf5::hdf5
   LABELS "unit;analysis")
 fluidise_add_gtest(importer_tests

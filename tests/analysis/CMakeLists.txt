@@ -17,6 +17,14 @@ if(TARGET fluidise)
   target_compile_definitions(analysis_cli_tests PRIVATE FLUIDISE_EXE="$<TARGET_FILE:fluidise>")
   add_dependencies(analysis_cli_tests fluidise)
 
+  # `fluidise export`: the VTK writer, the view arrays against the analysis objects, and the command
+  fluidise_add_gtest(analysis_export_tests
+    SOURCES ExportTest.cpp ExportCliTest.cpp
+    LIBS analysis snapshot
+    LABELS "unit;analysis")
+  target_compile_definitions(analysis_export_tests PRIVATE FLUIDISE_EXE="$<TARGET_FILE:fluidise>")
+  add_dependencies(analysis_export_tests fluidise)
+
   # cross-check with LIGGGHTS's own computes on the liggghts_small fixture packing (tests/snapshot)
   add_executable(analysis_liggghts_tests LiggghtsCrossCheckTest.cpp)
   target_compile_definitions(analysis_liggghts_tests PRIVATE FLUIDISE_EXE="$<TARGET_FILE:fluidise>"

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "LayerTable.hpp"
 
@@ -44,6 +45,35 @@ std::optional<Crossing> findCrossing(const std::vector<SnapshotRow>& series, std
     return std::nullopt;
 }
 
+std::optional<TrendOnset> findTrend(const std::vector<SnapshotRow>& series, std::size_t g,
+                                    const std::vector<std::optional<double>>& ratio, double fitBelow) {
+    std::optional<std::size_t> kMin;
+    for (std::size_t s = 1; s < series.size(); ++s)
+        if (ratio[s] && std::isfinite(*ratio[s]) && (!kMin || *ratio[s] < *ratio[*kMin])) kMin = s;
+    if (!kMin) return std::nullopt;
+    TrendOnset t;
+    t.stage = static_cast<int>(*kMin);
+    t.file = series[*kMin].file;
+    std::vector<std::pair<double, double>> pts; // (i_hyd, ratio)
+    for (std::size_t s = 1; s <= *kMin; ++s) {
+        const auto& ih = group(series[s], g).iHyd;
+        if (ratio[s] && std::isfinite(*ratio[s]) && *ratio[s] < fitBelow && ih && std::isfinite(*ih))
+            pts.emplace_back(*ih, *ratio[s]);
+    }
+    t.points = static_cast<int>(pts.size());
+    if (pts.size() >= 2) {
+        double mx = 0, my = 0;
+        for (const auto& p : pts) mx += p.first, my += p.second;
+        mx /= double(pts.size());
+        my /= double(pts.size());
+        double sxx = 0, sxy = 0;
+        for (const auto& p : pts) sxx += (p.first - mx) * (p.first - mx), sxy += (p.first - mx) * (p.second - my);
+        const double slope = sxx > 0 ? sxy / sxx : 0.0;
+        if (slope < 0) t.iCr = mx - my / slope;
+    }
+    return t;
+}
+
 } // namespace
 
 void CriticalOnset::compute(const std::vector<SnapshotRow>& series, std::vector<double> sigma0) {
@@ -76,6 +106,7 @@ void CriticalOnset::compute(const std::vector<SnapshotRow>& series, std::vector<
         o.R = findCrossing(series, g, R, ratio, params_.R);
         o.Ms = findCrossing(series, g, Ms, ratio, params_.Ms);
         o.sigma = findCrossing(series, g, ratio, ratio, params_.sigmaRatio);
+        o.trend = findTrend(series, g, ratio, params_.fitBelow);
         if (g < n) layers_.push_back(std::move(o));
         else bed_ = std::move(o);
     }

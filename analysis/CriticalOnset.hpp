@@ -26,10 +26,24 @@ struct Crossing {
     std::optional<double> sigmaRatio; //!< interpolated sigma'_zz / sigma'_zz0, when present
 };
 
-//! The three criteria of one group; empty when the criterion is never crossed (or not available).
+//! The onset from the pre-failure trend of sigma'_zz / sigma'_zz0 against i_hyd (the fluidisation
+//! column's measured critical gradient; Terzaghi's one-dimensional balance gives the line
+//! 1 - i_hyd / i_cr). The onset state is the snapshot after the first with the lowest stress ratio (the
+//! last stage before the bed lifts: interpolating across the failure would mix two different states);
+//! i_cr is the zero of the least-squares line through (i_hyd, ratio) of snapshots 1..stage whose ratio is
+//! below \c fitBelow (points still at rest carry no trend).
+struct TrendOnset {
+    int stage = 0;              //!< index of the onset state in the series
+    std::string file;           //!< its file
+    std::optional<double> iCr;  //!< zero of the line; absent with < 2 points or a slope >= 0
+    int points = 0;             //!< snapshots in the fit
+};
+
+//! The criteria of one group; empty when the criterion is never crossed (or not available).
 struct GroupOnset {
     int layer = 0; //!< 1..n_L, 0 = bed
     std::optional<Crossing> R, Ms, sigma;
+    std::optional<TrendOnset> trend; //!< absent without stresses, i_hyd or a second snapshot
 };
 
 //! Finds the onset per layer and for the bed. sigma'_zz0 is the axial stress of the group in the
@@ -40,6 +54,7 @@ public:
         double R = 1.0;            //!< constraint-ratio threshold
         double Ms = 0.75;          //!< stable-fraction threshold
         double sigmaRatio = 0.05;  //!< sigma'_zz / sigma'_zz0 threshold
+        double fitBelow = 0.95;    //!< TrendOnset: fit only snapshots with a stress ratio below this
     };
 
     CriticalOnset() : CriticalOnset(Params{}) {}

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "LayerAnalysis.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -83,6 +84,14 @@ SnapshotRow LayerAnalysis::compute(const snapshot::Snapshot& snap, const std::st
         r.zMin = g < n ? B.zMin(g + 1) : B.lo;
         r.zMax = g < n ? B.zMax(g + 1) : B.hi;
         r.Np = g < n ? bins.size(g + 1) : bins.bedSize();
+    }
+    for (int g = 0; g < n; ++g) {
+        double dMax = 0.0;
+        for (auto p = bins.begin(g + 1); p != bins.end(g + 1); ++p) dMax = std::max(dMax, 2 * snap.particles.radius[*p]);
+        if (bins.size(g + 1) > 0) {
+            out.layers[g].dMax = dMax;
+            out.bed.dMax = std::max(out.bed.dMax.value_or(0.0), dMax);
+        }
     }
 
     const bool needZ = m.z || m.r;

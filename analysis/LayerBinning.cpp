@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "snapshot/BedTop.hpp"
 
 namespace analysis {
 
@@ -25,10 +26,7 @@ LayerBounds LayerBinning::boundsFor(const snapshot::Snapshot& snap) const {
         b.hi = *params_.top;
     } else {
         if (snap.particles.size() == 0) throw std::invalid_argument("layers: no particles to find the bed top");
-        double top = -std::numeric_limits<double>::infinity();
-        const auto& pos = snap.particles.position;
-        for (std::size_t p = 0; p < pos.size(); ++p) top = std::max(top, pos[p][b.axis] + snap.particles.radius[p]);
-        b.hi = top;
+        b.hi = snapshot::bedTop(snap.particles.position, snap.particles.radius, b.axis);
     }
     b.lo = b.floor + params_.excludeBottom;
     if (!(b.hi > b.lo))

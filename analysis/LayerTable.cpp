@@ -27,6 +27,7 @@ Json rowJson(const LayerRow& r, bool isBed) {
     j["z_min"] = r.zMin;
     j["z_max"] = r.zMax;
     j["N_p"] = r.Np;
+    put(j, "d_max", r.dMax);
     put(j, "N_c", r.Nc);
     put(j, "Z", r.Z);
     put(j, "Z_d50", r.Zd50);
@@ -76,6 +77,16 @@ Json onsetJson(const GroupOnset& o) {
     j["R"] = crossingJson(o.R);
     j["Ms"] = crossingJson(o.Ms);
     j["sigma_ratio"] = crossingJson(o.sigma);
+    if (o.trend) {
+        Json t;
+        t["stage"] = o.trend->stage;
+        t["file"] = o.trend->file;
+        t["i_cr"] = o.trend->iCr ? number(*o.trend->iCr) : Json(nullptr);
+        t["points"] = o.trend->points;
+        j["trend"] = std::move(t);
+    } else {
+        j["trend"] = nullptr;
+    }
     return j;
 }
 
@@ -107,7 +118,7 @@ std::vector<Column> allColumns() {
     auto bedOnly = [](std::optional<double> SnapshotRow::*m) {
         return [m](const SnapshotRow& s, const LayerRow& r) { return r.layer == 0 ? s.*m : std::nullopt; };
     };
-    return {{"N_c", f(&LayerRow::Nc)},       {"Z", f(&LayerRow::Z)},
+    return {{"d_max", f(&LayerRow::dMax)}, {"N_c", f(&LayerRow::Nc)},       {"Z", f(&LayerRow::Z)},
             {"Z_d50", f(&LayerRow::Zd50)},   {"Z_d85", f(&LayerRow::Zd85)},
             {"Z50", f(&LayerRow::Z50)},      {"d50", bedOnly(&SnapshotRow::d50)},
             {"d85", bedOnly(&SnapshotRow::d85)}, {"Ms", f(&LayerRow::Ms)},
@@ -190,7 +201,8 @@ void LayerTable::writeJson(std::ostream& os) const {
     if (critical) {
         Json c;
         const auto& p = critical->getParams();
-        c["thresholds"] = Json{{"R", p.R}, {"Ms", p.Ms}, {"sigma_ratio", p.sigmaRatio}};
+        c["thresholds"] = Json{{"R", p.R}, {"Ms", p.Ms}, {"sigma_ratio", p.sigmaRatio},
+                             {"trend_fit_below", p.fitBelow}};
         c["bed"] = onsetJson(critical->getBed());
         c["layers"] = Json::array();
         for (const auto& o : critical->getLayers()) c["layers"].push_back(onsetJson(o));

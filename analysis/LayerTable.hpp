@@ -28,6 +28,7 @@ struct LayerRow {
     int layer = 0;               //!< 1..n_L from the top; 0 for the whole bed
     double zMin = 0.0, zMax = 0.0; //!< group bounds along the layering axis [m]
     std::size_t Np = 0;
+    std::optional<double> dMax;  //!< largest grain diameter of the group [m] (empty group: absent)
     std::optional<double> Nc, Z, Zd50, Zd85, Z50, Ms, Sc, R, BR, K, e, iHyd;
     std::optional<std::vector<double>> Zcdf;
     std::optional<SlidingRow> sliding;

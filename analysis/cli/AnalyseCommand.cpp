@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `fluidise analyse SNAPSHOT... [options]`: the per-layer table of a snapshot series.
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <string>
 
 #include <boost/program_options.hpp>
 
@@ -36,6 +39,27 @@ po::options_description analyseOptions() {
         ("output,o", po::value<std::string>(), "output file (written atomically; default stdout)")
         ("critical", "onset per layer: where R falls through 1, Ms through 0.75, sigma'/sigma'0 below 0.05 (JSON)");
     return d;
+}
+
+//! The REV rule of Haq et al. (2023, section 3.2): every analysed slab is thicker than 2 d_max of its
+//! grains. Returns the warning for the slabs of \p row that break it ("" when none does).
+std::string thinSlabWarning(const analysis::SnapshotRow& row) {
+    std::ostringstream m;
+    int thin = 0;
+    double worst = 0.0, h = 0.0;
+    std::string list;
+    for (const auto& l : row.layers) {
+        if (!l.dMax || !(l.zMax - l.zMin < 2 * *l.dMax)) continue;
+        h = l.zMax - l.zMin;
+        worst = std::max(worst, *l.dMax);
+        list += (thin++ ? "," : "") + std::to_string(l.layer);
+    }
+    if (!thin) return "";
+    m.precision(4);
+    m << thin << " of " << row.layers.size() << " slabs (layers " << list << ") are " << h * 1e3
+      << " mm thick, thinner than 2 d_max = " << 2 * worst * 1e3 << " mm of their grains (d_max " << worst * 1e3
+      << " mm; the REV rule of Haq et al. 2023, section 3.2: use fewer --layers or --exclude-bottom)";
+    return m.str();
 }
 
 snapshot::Snapshot load(const std::string& path) {
@@ -116,6 +140,8 @@ int runAnalyse(int argc, char** argv) {
         }
 
         analysis::LayerTable table;
+        std::string lastWarning;
+        int repeated = 0;
         for (const auto& f : files) {
             const auto snap = load(f);
             if (explicitMetrics && p.metrics.ihyd && !snap.fluid)
@@ -127,7 +153,13 @@ int runAnalyse(int argc, char** argv) {
             } catch (const std::invalid_argument& e) {
                 throw InputError(f + ": " + e.what());
             }
+            const std::string w = thinSlabWarning(table.snapshots.back());
+            if (!w.empty() && w == lastWarning) ++repeated;
+            else if (!w.empty()) std::cerr << "fluidise analyse: warning: " << f << ": " << w << "\n";
+            lastWarning = w;
         }
+        if (repeated)
+            std::cerr << "fluidise analyse: warning: the same slabs in " << repeated << " more snapshot(s)\n";
         if (critical) {
             std::vector<double> sigma0;
             if (refRow && refRow->bed.sigma) {

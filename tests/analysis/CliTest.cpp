@@ -173,3 +173,24 @@ TEST_F(Cli, InfoPrintsCounts) {
     EXPECT_NE(r.out.find("compressive particle-particle 7"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("fluid: absent"), std::string::npos) << r.out;
 }
+
+// Reference: the REV rule of Haq et al. (2023, section 3.2), every slab at least 2 d_max thick. A
+// simple-cubic bed of 8 layers of unit spheres (d_max = 1, bed top 8) cut into 8 slabs of 1 (< 2 d_max)
+// warns on stderr, naming the thickness and d_max, and still exits 0 with its output; 4 slabs of exactly
+// 2 d_max do not warn. A series repeats the warning once, then counts the repeats.
+TEST_F(Cli, ThinSlabsWarnTheRevRule) {
+    snapshot::writeSnapshot(path("sc.h5"), fixtures::makeLattice(fixtures::Lattice::SC, 3, 8, 0.5, false));
+    auto r = fluidise("analyse sc.h5 --layers 8 -o thin.json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(path("thin.json")));
+    EXPECT_NE(r.err.find("warning: sc.h5: 8 of 8 slabs"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("1000 mm thick, thinner than 2 d_max = 2000 mm"), std::string::npos) << r.err;
+    r = fluidise("analyse sc.h5 --layers 4 -o thick.json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+    const Json j = Json::parse(clitest::slurp(path("thick.json")));
+    EXPECT_DOUBLE_EQ(j["snapshots"][0]["layers"][0]["d_max"].get<double>(), 1.0); // largest grain of the slab
+    r = fluidise("analyse sc.h5 sc.h5 sc.h5 --layers 8 -o series.json");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("the same slabs in 2 more snapshot(s)"), std::string::npos) << r.err;
+}

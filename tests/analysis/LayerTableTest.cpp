@@ -80,7 +80,7 @@ TEST(LayerTable, OnlyRequestedAndAvailableMetrics) {
 }
 
 // Reference: CSV = header + n_L layer rows + one "bed" row per snapshot; columns only for computed
-// metrics; the first columns are file,time,layer,z_min,z_max,N_p.
+// metrics; the first columns are file,time,layer,z_min,z_max,N_p,d_max (the hand network's spheres: d = 1).
 TEST(LayerTable, CsvLayout) {
     const auto s = fixtures::makeHandNetwork();
     std::ostringstream os;
@@ -89,9 +89,9 @@ TEST(LayerTable, CsvLayout) {
     std::vector<std::string> lines;
     for (std::string line; std::getline(is, line);) lines.push_back(line);
     ASSERT_EQ(lines.size(), 4u);
-    EXPECT_EQ(lines[0].rfind("file,time,layer,z_min,z_max,N_p,N_c,Z,Z_d50,Z_d85,Z50,d50,d85,sigma_xx", 0), 0u)
+    EXPECT_EQ(lines[0].rfind("file,time,layer,z_min,z_max,N_p,d_max,N_c,Z,Z_d50,Z_d85,Z50,d50,d85,sigma_xx", 0), 0u)
         << lines[0];
     EXPECT_EQ(lines[0].find("Ms"), std::string::npos);
-    EXPECT_EQ(lines[1].rfind("hand.h5,0,1,1,2,3,3.5,", 0), 0u) << lines[1];
-    EXPECT_EQ(lines[3].rfind("hand.h5,0,bed,0,2,6,7,", 0), 0u) << lines[3];
+    EXPECT_EQ(lines[1].rfind("hand.h5,0,1,1,2,3,1,3.5,", 0), 0u) << lines[1];
+    EXPECT_EQ(lines[3].rfind("hand.h5,0,bed,0,2,6,1,7,", 0), 0u) << lines[3];
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lbm/D3Q19.hpp"
 #include "lbm/LbmSolver.hpp"
 #include "lbm/Units.hpp"
 
@@ -129,6 +130,14 @@ struct Coupler::Impl {
     explicit Impl(const CouplerParams& params)
         : p(params), units(makeUnits(params)), solver(solverParams(params, units)) {
         solver.initialiseEquilibrium(1.0, lbm::Vec3::Zero());
+    }
+
+    //! SI excess pressure at height z [m] of a lattice excess pressure: the lattice carries only the
+    //! deviations from the seepage's mean gradient, which is added back (G (z_top - z) inside the forced
+    //! layers, G (z_top - z_bottom) below them).
+    double excessPressureSI(double latticePressure, double z) const {
+        const double zc = std::min(seepageTop, std::max(seepageBottom, z));
+        return units.pressureToSI(latticePressure) + seepageG * (seepageTop - zc);
     }
 
     //! SI arrays -> lattice copies; wraps periodic axes; throws if a centre left the fluid box.
@@ -292,10 +301,38 @@ snapshot::Fluid Coupler::fluidProfile() const {
     f.dt = dtLbm();
     for (std::size_t k = 0; k < s.z.size(); ++k) {
         const double z = d.p.boxMin[2] + d.units.lengthToSI(s.z[k]);
-        const double zc = std::min(d.seepageTop, std::max(d.seepageBottom, z));
         f.profileZ.push_back(z);
-        f.pressure.push_back(d.units.pressureToSI(s.pressure[k]) + d.seepageG * (d.seepageTop - zc));
+        f.pressure.push_back(d.excessPressureSI(s.pressure[k], z));
         f.dischargeVelocity.push_back(d.units.velocityToSI(s.superficialVelocity[k]));
+    }
+    return f;
+}
+
+snapshot::FluidField Coupler::fluidField() const {
+    Impl& d = *impl_;
+    const FluidThreads threads(d.p.threads);
+    const lbm::Grid& g = d.solver.grid();
+    const std::vector<lbm::Real>& rho = d.solver.density();
+    const std::vector<lbm::Real>& u = d.solver.velocity();
+    const std::vector<lbm::Real> eps = d.solver.solidFraction();
+    const double rho0 = d.solver.params().rho0;
+    const std::size_t N = g.cells();
+    snapshot::FluidField f;
+    f.spacing = d.p.dx;
+    for (int a = 0; a < 3; ++a) f.origin[a] = d.p.boxMin[a] + 0.5 * d.p.dx;
+    f.size = {g.nx, g.ny, g.nz};
+    f.velocity.resize(3 * N);
+    f.pressure.resize(N);
+    f.solidFraction.resize(N);
+    for (int k = 0; k < g.nz; ++k) {
+        const double z = f.origin[2] + k * d.p.dx;
+        for (int j = 0; j < g.ny; ++j)
+            for (int i = 0; i < g.nx; ++i) {
+                const std::size_t n = g.index(i, j, k), c = f.index(i, j, k);
+                for (int a = 0; a < 3; ++a) f.velocity[3 * c + a] = float(d.units.velocityToSI(u[a * N + n]));
+                f.pressure[c] = float(d.excessPressureSI(lbm::d3q19::cs2 * (rho[n] - rho0), z));
+                f.solidFraction[c] = float(eps[n]);
+            }
     }
     return f;
 }

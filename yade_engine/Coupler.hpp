@@ -107,6 +107,11 @@ public:
     //! Horizontal-slice profile: mean excess pressure over each slice's fluid, superficial velocity u_z.
     snapshot::Fluid fluidProfile() const;
 
+    //! The lattice's 3D fields (SI, single precision, snapshot /fluid/field order: z fastest): fluid velocity
+    //! [m/s], excess pressure [Pa] (the same quantity as fluidProfile(): with the seepage's mean gradient
+    //! included) and PSM solid fraction, each at the cell centres boxMin + dx (i + 1/2, j + 1/2, k + 1/2).
+    snapshot::FluidField fluidField() const;
+
     //! The complete fluid state (populations + step), for a checkpoint; setState restores it bit-identically.
     std::vector<double> state() const;
     void setState(const std::vector<double>& s);

@@ -38,7 +38,7 @@ snapshot::Vec3 vec3(const py::dict& d, const char* key) {
 }
 
 void writeSnapshotFromDict(const std::string& path, const py::dict& d, const std::string& source,
-                           const py::object& coupler) {
+                           const py::object& coupler, bool fields) {
     std::vector<py::object> keep;
     SnapshotArrays a;
     a.time = d["time"].cast<double>();
@@ -62,8 +62,14 @@ void writeSnapshotFromDict(const std::string& path, const py::dict& d, const std
     a.forceNormal = view<double>(d, "force_normal", 3, keep);
     a.forceTangential = view<double>(d, "force_tangential", 3, keep);
     a.friction = view<double>(d, "friction", 1, keep);
+    if (fields && coupler.is_none())
+        throw std::invalid_argument("write_snapshot: fields=True needs the coupler (an engine) to take the fields from");
 #ifdef FLUIDISE_HAVE_COUPLER
-    if (!coupler.is_none()) a.fluid = coupler.cast<const Coupler&>().fluidProfile();
+    if (!coupler.is_none()) {
+        const Coupler& c = coupler.cast<const Coupler&>();
+        a.fluid = c.fluidProfile();
+        if (fields) a.fluid->field = c.fluidField();
+    }
 #else
     if (!coupler.is_none()) throw std::invalid_argument("write_snapshot: built without the LBM coupler");
 #endif
@@ -105,6 +111,20 @@ py::array_t<T> column(const std::vector<T>& v) {
     return py::array_t<T>(py::ssize_t(v.size()), v.data());
 }
 
+//! /fluid/field as a dict: origin (3), spacing, size (3), velocity (nx,ny,nz,3), pressure and
+//! solid_fraction (nx,ny,nz), float32 arrays as stored.
+py::dict fieldDict(const snapshot::FluidField& f) {
+    const auto nx = py::ssize_t(f.size[0]), ny = py::ssize_t(f.size[1]), nz = py::ssize_t(f.size[2]);
+    py::dict d;
+    d["origin"] = f.origin;
+    d["spacing"] = f.spacing;
+    d["size"] = f.size;
+    d["velocity"] = py::array_t<float>({nx, ny, nz, py::ssize_t(3)}, f.velocity.data());
+    d["pressure"] = py::array_t<float>({nx, ny, nz}, f.pressure.data());
+    d["solid_fraction"] = py::array_t<float>({nx, ny, nz}, f.solidFraction.data());
+    return d;
+}
+
 //! A snapshot file as a dict of NumPy arrays (the keys of fluidise.snapshot.gather, plus "fluid").
 py::dict readSnapshotToDict(const std::string& path) {
     const snapshot::Snapshot s = snapshot::readSnapshot(path);
@@ -142,6 +162,7 @@ py::dict readSnapshotToDict(const std::string& path) {
         f["nu_f"] = s.fluid->nuF;
         f["dx"] = s.fluid->dx;
         f["dt"] = s.fluid->dt;
+        if (s.fluid->field) f["field"] = fieldDict(*s.fluid->field);
         d["fluid"] = f;
     }
     return d;
@@ -153,8 +174,9 @@ PYBIND11_MODULE(_fluidise, m) {
     m.doc() = "fluidise core: PSM lattice-Boltzmann coupler and snapshot writer (SI units)";
     py::register_exception<snapshot::SnapshotError>(m, "SnapshotError", PyExc_ValueError);
     m.def("write_snapshot", &writeSnapshotFromDict, py::arg("path"), py::arg("arrays"), py::arg("source") = "yade",
-          py::arg("coupler") = py::none(),
-          "Write a schema-v1 snapshot from the dict of arrays made by fluidise.snapshot.gather (atomic).");
+          py::arg("coupler") = py::none(), py::arg("fields") = false,
+          "Write a schema-v1 snapshot from the dict of arrays made by fluidise.snapshot.gather (atomic); with a "
+          "coupler its slice profile goes to /fluid, and with fields=True its 3D fields to /fluid/field.");
     m.def("read_snapshot", &readSnapshotToDict, py::arg("path"),
           "Read and validate a schema-v1 snapshot into a dict of NumPy arrays (SnapshotError naming the dataset).");
 #ifdef FLUIDISE_HAVE_COUPLER
@@ -218,6 +240,9 @@ PYBIND11_MODULE(_fluidise, m) {
                  d["discharge_velocity"] = py::array_t<double>(f.dischargeVelocity.size(), f.dischargeVelocity.data());
                  return d;
              })
+        .def("fluid_field", [](const Coupler& c) { return fieldDict(c.fluidField()); },
+             "3D fields at the cell centres (SI, float32, as /fluid/field): origin, spacing, size, velocity, "
+             "pressure (excess), solid_fraction")
         .def("state", [](const Coupler& c) { const auto s = c.state(); return py::array_t<double>(s.size(), s.data()); })
         .def("set_state", [](Coupler& c, const CArray<double>& s) {
             c.setState(std::vector<double>(s.data(), s.data() + s.size()));

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 if(TARGET lbm)
   fluidise_add_gtest(coupler_tests SOURCES CouplerTest.cpp LIBS yade_engine LABELS "unit;coupling")
+  fluidise_add_gtest(coupler_field_tests SOURCES CouplerFieldTest.cpp LIBS yade_engine LABELS "unit;coupling")
 endif()
 
 # `cmake --install` into a scratch prefix, then YADE's interpreter imports the installed package.

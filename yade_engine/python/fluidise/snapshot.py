@@ -100,18 +100,22 @@ def gather(O, box=None):
     return arrays
 
 
-def write_snapshot(path, O, box=None, engine=None, source="yade"):
+def write_snapshot(path, O, box=None, engine=None, source="yade", fields=False):
     """Write the YADE state as a schema-v1 HDF5 snapshot at ``path`` (atomically).
 
     ``box``: ((x0,y0,z0), (x1,y1,z1)[, (px,py,pz)]) the walls' inner faces [m] (and periodic flags);
     taken from ``engine`` (a :class:`fluidise.yade.PsmEngine`) when omitted. With an engine, the fluid's
-    slice profile is stored under /fluid.
+    slice profile is stored under /fluid; with ``fields=True`` also the lattice's 3D fields under
+    /fluid/field (velocity, excess pressure, solid fraction; float32, deflate-compressed: roughly
+    5 x 4 bytes per cell before compression), which ``fluidise export`` turns into a ParaView image.
     """
+    if fields and engine is None:
+        raise ValueError("write_snapshot: fields=True needs the engine whose lattice holds the fields")
     if box is None and engine is not None:
         box = engine.box()
     arrays = gather(O, box)
     coupler = engine.coupler if engine is not None else None
-    _fluidise.write_snapshot(str(path), arrays, source, coupler)
+    _fluidise.write_snapshot(str(path), arrays, source, coupler, bool(fields))
 
 
 def read_snapshot(path):

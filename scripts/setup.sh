@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev                  # benchmark programs
   clang libclang-rt-14-dev          # libFuzzer targets
   pybind11-dev python3-dev python3-numpy python3-matplotlib  # YADE module, plots
+  python3-vtk9                      # VTK's XML readers: the `fluidise export` round-trip test, fluidise.views
   yade                              # DEM (2023.02a), coupling tests and experiments
   liggghts                          # independent reference packings (cross-check tests, demo)
 )

@@ -55,6 +55,11 @@ int runInfo(int argc, char** argv) {
                       << " kg/m^3, nu_f " << s.fluid->nuF << " m^2/s)\n";
         else
             std::cout << "fluid: absent\n";
+        if (s.fluid && s.fluid->field) {
+            const auto& f = *s.fluid->field;
+            std::cout << "fluid field: " << f.size[0] << " x " << f.size[1] << " x " << f.size[2] << " cells, spacing "
+                      << f.spacing << " m, origin " << f.origin[0] << " " << f.origin[1] << " " << f.origin[2] << " m\n";
+        }
         return kExitOk;
     });
 }

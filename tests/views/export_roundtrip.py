@@ -239,7 +239,7 @@ def main():
         assert st["fn_max"] == fn.max()
         import matplotlib.image
         img = matplotlib.image.imread(str(png))
-        assert img.shape[1] == 750 and img.shape[0] > 450, img.shape   # 5 in wide at 150 dpi, taller than 3 in
+        assert 300 < img.shape[1] <= 900 and img.shape[0] > 300, img.shape   # ~5 in wide at 150 dpi, cropped
         slab = views.render_force_chains(res["snapshots"][0]["contacts"], res["snapshots"][0]["particles"],
                                          tmp / "slab.png", depth=1.5)
         # a slab 1.5 d deep around the middle (y = 2 mm) holds the two middle rows of grains (y = 1.5,

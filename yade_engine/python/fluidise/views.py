@@ -173,8 +173,8 @@ def render_force_chains(contacts_vtu, particles_vtu=None, png="force_chains.png"
         xy = p["points"][sel][:, [h, v]]
         dia = 2.0 * np.asarray(p["point_data"]["radius"], dtype=float)[sel]
         ax.add_collection(EllipseCollection(dia, dia, np.zeros_like(dia), units="xy", offsets=xy,
-                                            offset_transform=ax.transData, facecolors="0.88", edgecolors="0.7",
-                                            linewidths=0.2))
+                                            offset_transform=ax.transData, facecolors="0.85", edgecolors="none",
+                                            alpha=0.45))
         ndisc = int(sel.sum())
     norm = colors.Normalize(vmin=0.0, vmax=scale)
     order = np.argsort(f)  # strong chains drawn last, on top
@@ -191,7 +191,6 @@ def render_force_chains(contacts_vtu, particles_vtu=None, png="force_chains.png"
     if title:
         ax.set_title(title)
     fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, label="normal force $f_n$ [N]", shrink=0.8)
-    fig.tight_layout()
-    fig.savefig(str(png))
+    fig.savefig(str(png), bbox_inches="tight")
     return dict(contacts=int(len(f)), fn_max=scale, fn_mean=float(f.mean()) if len(f) else float("nan"),
                 particles=ndisc, png=str(png))

@@ -3,7 +3,7 @@
 
 usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|test] [--out DIR] [--yes]
            [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
-           [--stop-after K] [--resume DIR]
+           [--stop-after K] [--resume DIR] [--dry-from RUN_DIR]
 
 Stages (each printed with progress on stderr):
   1. sample: polydisperse spheres from a sieve curve (--psd FILE: size mm, percent finer by mass; a
@@ -16,8 +16,13 @@ Stages (each printed with progress on stderr):
   4. the overall gradient i_o is raised stage by stage (fractions of Terzaghi's i_cr = (Gs - 1)(1 - n)
      of this sample; --stages), each until steady (discharge velocity and mean grain speed vary by less
      than a tolerance over a window, between a minimum and a maximum time) -> snapshot per stage;
-  5. `fluidise analyse` of all snapshots (reference: hydrostatic) with --critical, figures (PNG) in the
-     seed paper's form and a summary (JSON + text) next to the paper's values.
+  5. `fluidise analyse` of all snapshots (reference: hydrostatic) with --critical, in layers of at least
+     rev_dmax d_max above a boundary layer on the floor (the paper's REV rule; fewer layers when the bed
+     is short, said in the summary), figures (PNG) in the seed paper's form and a summary (JSON + text)
+     next to the paper's values.
+--dry-from RUN_DIR starts from the dry, frictional state another run saved (RUN_DIR/checkpoint/dry.*):
+the parameters that shape it (grains, stiffness, friction, deposition) must be the same; the wet ones
+(lattice, fluid model, wet damping, stages) may differ. The convergence study uses it.
 Output in DIR (default results/column-<preset>): snapshots/*.h5, stages.csv, series.json, layers.csv,
 figures/*.png, summary.json, summary.txt, checkpoint/ (YADE save + fluid state of the last completed
 stage; --resume DIR continues a killed run from there with the same results to round-off).
@@ -32,10 +37,7 @@ i_o H0 / H.
 The lattice is periodic along z: fluid leaving the top re-enters through the plenum below the floor
 (a DEM floor wall the fluid passes through, like a porous plate); a DEM top sieve stops the grains.
 """
-import ast
-import csv
 import inspect
-import json
 import math
 import os
 import shutil
@@ -48,8 +50,12 @@ from yade import pack, utils
 from yade.wrapper import *  # noqa: F401,F403
 
 _here = os.path.dirname(os.path.abspath(inspect.getframeinfo(inspect.currentframe()).filename))
-sys.path.insert(0, os.path.join(_here, "..", "build", "python"))
+sys.path.append(os.path.join(_here, "..", "build", "python"))  # after $PYTHONPATH: an install there wins
 import fluidise.yade as fy  # noqa: E402
+from fluidise import bed as fbed  # noqa: E402
+from fluidise.column import (PAPER_VALUES, Bed, ColumnError, ColumnState, StageRow, check_params,  # noqa: E402
+                             estimate, write_json)
+from fluidise.dem_step import pwave_time_step, stable_step  # noqa: E402
 from fluidise.progress import Progress  # noqa: E402
 from fluidise.psd import PsdError, SieveCurve  # noqa: E402
 from fluidise.steady import SteadyWindow  # noqa: E402
@@ -70,10 +76,14 @@ P = dict(
     poisson=0.3,              # Poisson's ratio [-]
     mu=0.3,                   # grain-grain friction after deposition [-]
     mu_wall=0.3,              # grain-wall friction after deposition [-] (rigid frictional walls)
+    deposition_mu=0.0,        # friction during the gravity deposition [-] (0: the paper's dense protocol)
     restitution=0.3,          # normal/shear restitution of the Hertz-Mindlin viscous damping [-]
     damping=0.2,              # YADE local damping during dry deposition [-]
     damping_wet=0.05,         # local damping once saturated (the fluid damps physically) [-]
-    dem_dt_safety=0.5,        # DEM step = safety x P-wave time step
+    dem_step="stiffness",     # DEM step from the Hertz-Mindlin contact stiffnesses ("stiffness", fluidise.dem_step,
+    #                         re-checked every chunk_lbm LBM steps, with a design impact at the fastest speed the
+    #                         run can reach) or the P-wave bound r_min sqrt(rho_s / E) ("pwave")
+    dem_dt_safety=0.5,        # DEM step = safety x that step
     seed=7,                   # random seed of the deposition cloud
     # fluid (water) and lattice
     rho_f=1000.0,             # fluid density [kg/m^3]
@@ -81,7 +91,7 @@ P = dict(
     tau=0.56,                 # relaxation time [-] (the seed paper's Ergun-calibrated value)
     collision="bgk",          # "bgk" (drag within 8 % of Ergun at tau 0.56, scripts/ergun_column.py) or "trt"
     solid_operator="nt",      # PSM operator: "nt" (Owen et al. Eq. 28, the paper's) or "solid-eq" (Eq. 33)
-    cells_dmin=5.0,           # lattice cells across the smallest grain (dx = d_min / cells_dmin)
+    cells_dmin=5.0,           # lattice cells across the smallest grain, at least (dx = L / ceil(L cells_dmin / d_min))
     sub_samples=8,            # sphere mapping sample columns per cell side (volume error 1.1e-3)
     plenum_dmax=2.0,          # free fluid below the floor, in d_max
     headroom=0.3,             # free fluid above the settled bed, as a fraction of its height (expansion room;
@@ -102,7 +112,9 @@ P = dict(
     v_floor=1e-3,             # mean-grain-speed floor [m/s]: changes below tol x 1 mm/s count as steady
     stage_min_time=0.02,      # minimum simulated time per stage [s]
     stage_max_time=0.045,     # maximum simulated time per stage [s] (fluidised beds never settle)
-    layers=10,                # analysis layers (numbered 1 at the top)
+    layers=10,                # analysis layers asked for (numbered 1 at the top); fewer if the bed cannot hold them
+    rev_dmax=2.0,             # every analysis layer at least this many d_max thick (Haq et al. 2023, section 3.2)
+    boundary_dmax=1.0,        # boundary layer on the floor left out of the analysis, in d_max
 )
 
 PRESETS = {
@@ -114,45 +126,39 @@ PRESETS = {
     # The seed paper's setting: 17,607 grains, E = 70 GPa, tau = 0.56, 5 cells per smallest grain (on the
     # default sieve curve: DESIGN.md gives no curve, and much coarser grains break Ma < 0.3, see psd_mm).
     "paper": dict(n_grains=17607, young=70e9, stage_max_time=0.3, dry_max_time=0.5, dry_check_steps=200000),
-    # ctest: a few hundred grains, frictionless lateral walls (no silo effect in a 5 d_max column), 5 layers.
-    "test": dict(n_grains=600, lateral_dmax=5.0, mu_wall=0.0, layers=5, stages=[0.5, 0.75, 0.9, 1.0, 1.5],
+    # ctest: 600 grains in a column 5 d_max wide with the production walls (frictional, mu_wall 0.3), the
+    # paper's layer rule (5 layers of >= 2 d_max above the floor's boundary layer), stages long enough to
+    # become steady (0.1 s: the small column's discharge settles in 0.05-0.08 s).
+    "test": dict(n_grains=600, lateral_dmax=5.0, layers=5, stages=[0.5, 0.75, 0.9, 1.5], stage_max_time=0.1,
                  dry_max_time=1.0),
 }
 
-PAPER_VALUES = dict(i_cr=1.050, i_cr_experiment=1.180, Z_rest_top=4.811, Z_rest_bottom=5.405, Z_onset=4.6,
-                    Z50_onset=4, Ms_onset=0.75, B_R_onset_top=5.0, B_R_onset_bottom=17.0,
-                    sliding_below_i1=0.10, sliding_at_1_251=0.17, R_onset=1.0, S2=2.72e-5)
 
-
-class ColumnError(RuntimeError):
-    """A run that cannot go on; the message says what and where."""
+# The parameters that shape the dry, frictional state (--dry-from needs them equal).
+DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "mu", "mu_wall", "deposition_mu",
+            "restitution", "damping", "dem_step", "dem_dt_safety", "seed", "g", "dry_tol", "dry_window",
+            "dry_check_steps", "dry_max_time", "packing")
 
 
 # ---- command line -------------------------------------------------------------------------------
 def parse_args(argv):
     a = dict(preset="demo", out=None, yes=False, stages=None, psd=None, sets=[], stop_after=None, resume=None,
-             packing=None)
+             packing=None, dry_from=None)
     it = iter(argv)
+    flags = {"--preset": "preset", "--out": "out", "--psd": "psd", "--packing": "packing", "--resume": "resume",
+             "--dry-from": "dry_from"}
     for tok in it:
         try:
-            if tok == "--preset":
-                a["preset"] = next(it)
-            elif tok == "--out":
-                a["out"] = next(it)
+            if tok in flags:
+                a[flags[tok]] = next(it)
             elif tok == "--yes":
                 a["yes"] = True
             elif tok == "--stages":
                 a["stages"] = [float(x) for x in next(it).split(",")]
-            elif tok == "--psd":
-                a["psd"] = next(it)
-            elif tok == "--packing":
-                a["packing"] = next(it)
             elif tok == "--set":
                 a["sets"].append(next(it))
             elif tok == "--stop-after":
                 a["stop_after"] = int(next(it))
-            elif tok == "--resume":
-                a["resume"] = next(it)
             elif tok in ("-h", "--help"):
                 print(__doc__)
                 sys.exit(0)
@@ -168,12 +174,15 @@ def parse_args(argv):
 
 
 def build_params(a):
+    """The parameter block, the preset, --set, --stages, --psd and --packing, checked (ColumnError names
+    the parameter); nothing is written before this returns."""
+    import ast
     p = dict(P)
     p.update(PRESETS[a["preset"]])
     p["preset"] = a["preset"]
     for s in a["sets"]:
-        key, _, val = s.partition("=")
-        if key not in P:
+        key, eq, val = s.partition("=")
+        if not eq or key not in P:
             raise ColumnError("--set %s: unknown parameter %r (parameters: %s)" % (s, key, ", ".join(sorted(P))))
         try:
             p[key] = ast.literal_eval(val)
@@ -186,9 +195,7 @@ def build_params(a):
         p["psd_mm"] = [(d * 1e3, q) for d, q in zip(curve.sizes, curve.percent)]
     if a.get("packing"):
         packing_params(p, a["packing"])
-    if not (p["tau"] > 0.5):
-        raise ColumnError("parameter tau = %g must exceed 1/2 (the lattice viscosity (tau - 1/2)/3 must be > 0)"
-                          % p["tau"])
+    check_params(p, P)
     if p["lateral_dmax"] < 12 and p["preset"] != "test":
         print("[column] warning: lateral size %.1f d_max is below the paper's 12 d_max" % p["lateral_dmax"],
               file=sys.stderr)
@@ -199,7 +206,10 @@ def packing_params(p, path):
     """Sample from a schema-v1 snapshot (a LIGGGHTS packing goes through `fluidise convert` first): its
     grains (positions relative to the box's lower corner), their mass-based sieve curve and the box width."""
     from fluidise.snapshot import read_snapshot
-    s = read_snapshot(path)
+    try:
+        s = read_snapshot(path)
+    except (ValueError, OSError) as e:  # SnapshotError is a ValueError
+        raise ColumnError("--packing %s: %s" % (path, e))
     r = np.asarray(s["radius"], dtype=float)
     if len(r) == 0:
         raise ColumnError("--packing %s: the snapshot has no particles" % path)
@@ -217,62 +227,21 @@ def packing_params(p, path):
         pct = [0.0] + [100 * float(m[d <= x].sum() / m.sum()) for x in sizes[1:-1]] + [100.0]
         p["psd_mm"] = [(float(x) * 1e3, q) for x, q in zip(sizes, pct)]
     p["n_grains"] = len(r)
-    p["lateral_dmax"] = lx / dmax
+    p["lateral_dmax"] = lx / p["psd_mm"][-1][0] * 1e3
     p["packing"] = dict(path=os.path.abspath(path), position=(np.asarray(s["position"]) -
                                                              np.asarray(s["box_min"])).tolist(), radius=r.tolist())
 
 
-# ---- geometry and derived quantities -------------------------------------------------------------
-def derived(p):
-    curve = SieveCurve([d * 1e-3 for d, _ in p["psd_mm"]], [q for _, q in p["psd_mm"]], where="psd_mm")
-    dx = curve.d_min / p["cells_dmin"]
-    n_lat = int(math.ceil(p["lateral_dmax"] * curve.d_max / dx))
-    L = n_lat * dx
-    vs = p["n_grains"] * curve.mean_volume()
-    h_bed = vs / (0.60 * L * L)                      # expected bed height (porosity ~0.40)
-    n_pl = int(math.ceil(p["plenum_dmax"] * curve.d_max / dx))
-    d = dict(curve=curve, dx=dx, L=L, n_lat=n_lat, h_bed_est=h_bed, z_lo=-n_pl * dx,
-             dt_lbm=(p["tau"] - 0.5) * dx * dx / (3 * p["nu_f"]))
-    set_height(p, d, h_bed)
-    return d
-
-
-def set_height(p, d, h_bed):
-    """Top sieve at (1 + headroom) x the bed height (estimated, then the settled one), lattice 2 cells above."""
-    dx = d["dx"]
-    n_top = int(math.ceil(h_bed * (1 + p["headroom"]) / dx)) + 2
-    d.update(z_hi=n_top * dx, z_sieve=(n_top - 2) * dx,
-             cells=d["n_lat"] ** 2 * (int(round(-d["z_lo"] / dx)) + n_top))
-
-
-def dem_dt_estimate(p, curve):
-    return p["dem_dt_safety"] * 0.5 * curve.d_min * math.sqrt(p["rho_s"] / p["young"])
-
-
-def estimate(p, d):
-    """Memory and run-time estimate printed before starting (rates measured on the 2-core VM)."""
-    cells = d["cells"]
-    mem = cells * (2 * 19 * 8 + 2 * (4 + 8) + 8 + 1) + p["n_grains"] * 3000
-    n_sub = max(1, int(round(d["dt_lbm"] / dem_dt_estimate(p, d["curve"]))))
-    lbm_steps = (len(p["stages"]) + 1) * p["stage_max_time"] / d["dt_lbm"]
-    t_lbm = lbm_steps * cells / 9e6                      # ~9 MLUPS for a packed bed, 2 threads
-    t_dem = lbm_steps * n_sub * p["n_grains"] / 1.2e6    # ~1.2e6 grain-steps/s (YADE, 1 thread)
-    dry_steps = 2 * p["dry_max_time"] / dem_dt_estimate(p, d["curve"])
-    t_dry = 0.25 * dry_steps * p["n_grains"] / 1.2e6     # dry equilibria usually end at ~1/4 of the cap
-    return dict(memory_GB=mem / 1e9, lattice="%dx%dx%d" % (d["n_lat"], d["n_lat"], cells // d["n_lat"] ** 2),
-                n_sub=n_sub, lbm_steps_max=int(lbm_steps), hours_max=(t_lbm + t_dem + t_dry) / 3600)
-
-
 # ---- DEM scene ----------------------------------------------------------------------------------
-def build_scene(p, d):
+def build_scene(st):
     """Grains (a deposition cloud from the sieve curve, or --packing) inside the walls of the column."""
+    p, L = st.params, st.geometry.L
     O.reset()
     grains = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
-                                         frictionAngle=0.0, label="grains"))
+                                         frictionAngle=math.atan(p["deposition_mu"]), label="grains"))
     walls = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
-                                        frictionAngle=0.0, label="walls"))
-    ids = packing_grains(p, grains) if p.get("packing") else cloud_grains(p, d, grains)
-    L = d["L"]
+                                        frictionAngle=math.atan(p["deposition_mu"]), label="walls"))
+    ids = packing_grains(p, grains) if p.get("packing") else cloud_grains(st, grains)
     for w in (utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
               utils.wall((L, 0, 0), axis=0, sense=-1, material=walls),
               utils.wall((0, 0, 0), axis=1, sense=1, material=walls),
@@ -280,21 +249,25 @@ def build_scene(p, d):
               utils.wall((0, 0, 0), axis=2, sense=1, material=walls)):
         O.bodies.append(w)
     engines(p, p["damping"])
-    O.dt = dem_dt_estimate(p, d["curve"])
+    st.ids = ids
     return ids
 
 
-def cloud_grains(p, d, material):
+def cloud_height(st):
+    return 2.2 * st.geometry.h_bed_est + 2 * st.curve.d_max
+
+
+def cloud_grains(st, material):
     """A random cloud with the sieve curve's mass distribution, ~2 bed heights tall, to deposit."""
-    L, curve = d["L"], d["curve"]
+    p, L, curve = st.params, st.geometry.L, st.curve
     sizes, cumm = curve.yade_psd()
     sp = pack.SpherePack()
-    h_cloud = 2.2 * d["h_bed_est"] + 2 * curve.d_max
+    h_cloud = cloud_height(st)
     made = sp.makeCloud((0, 0, 0), (L, L, h_cloud), psdSizes=sizes, psdCumm=cumm, distributeMass=True,
                         num=p["n_grains"], seed=p["seed"])
     if made < p["n_grains"]:
-        raise ColumnError("deposition cloud: only %d of %d grains fit in %.4g x %.4g x %.4g m (raise n_grains' "
-                          "box or lower n_grains)" % (made, p["n_grains"], L, L, h_cloud))
+        raise ColumnError("deposition cloud: only %d of %d grains fit in %.4g x %.4g x %.4g m (lower n_grains "
+                          "or raise lateral_dmax)" % (made, p["n_grains"], L, L, h_cloud))
     return list(sp.toSimulation(material=material))
 
 
@@ -331,26 +304,69 @@ def contact_count(grains):
     return sum(1 for it in O.interactions if it.isReal and it.id1 in grains and it.id2 in grains)
 
 
-def dry_equilibrium(p, ids, stage, prog):
-    """Run until unbalanced force < dry_tol and the contact count is within 1 % over dry_window checks."""
+# ---- the DEM step -------------------------------------------------------------------------------
+def contact_state(ids):
+    """Arrays of the real contacts (body indices into ids, -1 for walls) and their overlaps / d."""
+    index = {b: k for k, b in enumerate(ids)}
+    i, j, nrm, kn, ks, ov = [], [], [], [], [], []
+    radius = [O.bodies[b].shape.radius for b in ids]
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        a, b = index.get(it.id1, -1), index.get(it.id2, -1)
+        n = it.geom.normal
+        i.append(a)
+        j.append(b)
+        nrm.append((n[0], n[1], n[2]))
+        kn.append(it.phys.kn)
+        ks.append(it.phys.ks)
+        d = (radius[a] if a >= 0 else 0.0) + (radius[b] if b >= 0 else 0.0)
+        if a < 0 or b < 0:
+            d *= 2.0  # a wall contact: the grain's diameter
+        ov.append(it.geom.penetrationDepth / d if d > 0 else 0.0)
+    return dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks),
+                overlap_d=np.array(ov))
+
+
+def dem_step(st, v_design):
+    """The DEM step [s]: dem_dt_safety x (the stable step of the current contacts plus a design impact at
+    v_design [m/s], fluidise.dem_step.stable_step; or the P-wave bound with dem_step = "pwave")."""
+    p = st.params
+    bound = pwave_time_step(st.curve.d_min, p["rho_s"], p["young"])
+    if p["dem_step"] == "pwave":
+        return p["dem_dt_safety"] * bound
+    bodies = [O.bodies[b] for b in st.ids]
+    mass = np.array([b.state.mass for b in bodies])
+    inertia = np.array([b.state.inertia[0] for b in bodies])
+    radius = np.array([b.shape.radius for b in bodies])
+    dt = stable_step(mass, inertia, radius, contact_state(st.ids), p["young"], p["poisson"], v_design)
+    return p["dem_dt_safety"] * dt
+
+
+def dry_equilibrium(st, stage, prog):
+    """Run until unbalanced force < dry_tol and the contact count is within 1 % over dry_window checks;
+    the DEM step is re-evaluated at every check (design impact: free fall from the cloud's top)."""
+    p = st.params
     prog.start_stage(stage)
-    grains = set(ids)
+    grains = set(st.ids)
     counts = []
     t0 = O.time
+    v_fall = math.sqrt(2 * p["g"] * cloud_height(st))
     while True:
+        O.dt = dem_step(st, v_fall)
         O.run(p["dry_check_steps"], True)
         unb = utils.unbalancedForce()
         counts.append(contact_count(grains))
         win = counts[-p["dry_window"]:]
         stable = len(win) == p["dry_window"] and max(win) - min(win) <= 0.01 * max(win)
         prog.update(O.iter, O.time, done=O.time - t0, total=p["dry_max_time"], force=True,
-                    extra="unbalanced=%.3g contacts=%d" % (unb, counts[-1]))
+                    extra="unbalanced=%.3g contacts=%d dt=%.3g" % (unb, counts[-1], O.dt))
         if unb < p["dry_tol"] and stable:
-            return dict(stage=stage, reached=True, time=O.time - t0, unbalanced=unb, contacts=counts[-1])
+            return dict(stage=stage, reached=True, time=O.time - t0, unbalanced=unb, contacts=counts[-1], dt=O.dt)
         if O.time - t0 > p["dry_max_time"]:
             print("[column] warning: %s: equilibrium not reached within %.3g s (unbalanced %.3g, contacts %s)"
                   % (stage, p["dry_max_time"], unb, win), file=sys.stderr)
-            return dict(stage=stage, reached=False, time=O.time - t0, unbalanced=unb, contacts=counts[-1])
+            return dict(stage=stage, reached=False, time=O.time - t0, unbalanced=unb, contacts=counts[-1], dt=O.dt)
 
 
 def grain_arrays(ids):
@@ -359,34 +375,23 @@ def grain_arrays(ids):
     return pos, r
 
 
-def bed_surface(ids, L, ncol=6):
-    """Mean height of the bed surface [m]: per column of an ncol x ncol lateral grid, the highest grain
-    top; averaged over the columns (a porosity with the surface roughness averaged out)."""
-    pos, r = grain_arrays(ids)
-    ix = np.clip((pos[:, 0] / L * ncol).astype(int), 0, ncol - 1)
-    iy = np.clip((pos[:, 1] / L * ncol).astype(int), 0, ncol - 1)
-    top = np.full((ncol, ncol), np.nan)
-    for a, b, t in zip(ix, iy, pos[:, 2] + r):
-        if not (t <= top[a, b]):
-            top[a, b] = t
-    return float(np.nanmean(top))
-
-
-def porosity(ids, L):
-    _, r = grain_arrays(ids)
-    h = bed_surface(ids, L)
-    return 1.0 - float(np.sum(4.0 / 3.0 * math.pi * r ** 3)) / (L * L * h), h
-
-
 # ---- coupled stages -----------------------------------------------------------------------------
-def make_engine(p, d, ids, dt_dem):
-    eng = fy.PsmEngine(O, domain=((0, 0, d["z_lo"]), (d["L"], d["L"], d["z_hi"])),
-                       fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=d["dx"],
+def make_engine(st, dt_dem):
+    p, g = st.params, st.geometry
+    eng = fy.PsmEngine(O, domain=((0, 0, g.z_lo), (g.L, g.L, g.z_hi)),
+                       fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=g.dx,
                        bc=dict(x="walls", y="walls", z="periodic"), tau=p["tau"], collision=p["collision"],
-                       solid_operator=p["solid_operator"], bodies=ids, gravity=(0, 0, -p["g"]),
+                       solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
                        sub_samples=p["sub_samples"])
-    eng.attach(dt_dem=dt_dem)
+    eng.attach(dt_dem=min(dt_dem, eng.dt_lbm))
+    st.dt_dem = O.dt
     return eng
+
+
+def wet_step(st, eng):
+    """The DEM step of a coupled stage: the stable step with a design impact at the solver's speed
+    limit (the fastest the fluid can carry a grain without the run stopping), at most dt_LBM."""
+    return min(dem_step(st, eng.coupler.speed_limit), eng.dt_lbm)
 
 
 def mean_discharge(eng):
@@ -396,11 +401,15 @@ def mean_discharge(eng):
     return float(np.mean(q))
 
 
-def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None, G_prev=0.0):
+def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
     """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
     height) held constant, run until steady or stage_max_time. The gradient moves from the previous
     stage's G_prev to G along a half cosine over ramp_lbm LBM steps (a step change rings the weakly
-    compressible lattice with pressure waves that take longer to die out than the ramp)."""
+    compressible lattice with pressure waves that take longer to die out than the ramp). The DEM step
+    is set at the start and shortened whenever the contacts need it (checked every chunk_lbm steps)."""
+    p = st.params
+    G = p["rho_f"] * p["g"] * i_o
+
     def apply(frac):
         g = G_prev + (G - G_prev) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
         if g != 0:
@@ -409,10 +418,11 @@ def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None, G_prev=0.0)
             eng.set_seepage(0.0, 0.0, 0.0)
     step0 = eng.coupler.lbm_step
     apply(0.0 if p["ramp_lbm"] > 0 else 1.0)
-    prog.start_stage("%s (i_o = %.3f)" % (name, i_o))
+    eng.set_dem_step(wet_step(st, eng))
+    prog.start_stage("%s (i_o = %.3f, n_sub %d)" % (name, i_o, eng.n_sub))
     win = SteadyWindow(["q", "v"], p["steady_window"], p["steady_tol"], [p["q_floor"], p["v_floor"]])
-    t0, w0 = O.time, time.time()
-    ma_max, samples = 0.0, 0
+    t0, w0, c0 = O.time, time.time(), time.process_time()
+    ma_max = 0.0
     py0 = dict(eng.timings)
     eng.coupler.reset_timings()
     while True:
@@ -424,54 +434,34 @@ def coupled_stage(p, eng, ids, name, i_o, G, prog, head_height=None, G_prev=0.0)
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
-        samples += 1
         t = O.time - t0
         steady = t >= p["stage_min_time"] and done + p["chunk_lbm"] >= p["ramp_lbm"] and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
-                    extra="q=%.3g m/s v=%.3g m/s Ma=%.3f" % (q, v, eng.coupler.max_mach()))
+                    extra="q=%.3g m/s v=%.3g m/s Ma=%.3f n_sub=%d" % (q, v, eng.coupler.max_mach(), eng.n_sub))
         if steady or t >= p["stage_max_time"]:
             break
+        dt = wet_step(st, eng)
+        if dt < O.dt:
+            eng.set_dem_step(dt)
     wall = time.time() - w0
     ct = eng.coupler.timings()
     t_py = sum(eng.timings[k] - py0[k] for k in ("gather", "scatter"))
-    return dict(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
-                lbm_steps=eng.coupler.lbm_step, q=q, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
-                mach_max=ma_max, wall=wall, wall_lbm=ct["lbm"], wall_mapping=ct["mapping"], wall_python=t_py,
-                wall_dem_other=wall - ct["lbm"] - ct["mapping"] - ct["conversion"] - t_py)
+    ov = contact_state(st.ids)["overlap_d"]
+    st.dt_dem = O.dt
+    return StageRow(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
+                    lbm_steps=eng.coupler.lbm_step, q=q, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
+                    mach_max=ma_max, dt_dem=O.dt, n_sub=eng.n_sub,
+                    overlap_max_d=float(ov.max()) if len(ov) else 0.0,
+                    overlap_mean_d=float(ov.mean()) if len(ov) else 0.0, wall=wall, wall_lbm=ct["lbm"],
+                    wall_mapping=ct["mapping"], wall_python=t_py,
+                    wall_dem_other=wall - ct["lbm"] - ct["mapping"] - ct["conversion"] - t_py,
+                    cpu=time.process_time() - c0)
 
 
-# ---- checkpoints --------------------------------------------------------------------------------
-def save_checkpoint(out, eng, meta):
-    ck = os.path.join(out, "checkpoint")
-    os.makedirs(ck, exist_ok=True)
-    O.save(os.path.join(ck, "scene.tmp.bin.gz"))
-    os.replace(os.path.join(ck, "scene.tmp.bin.gz"), os.path.join(ck, "scene.bin.gz"))
-    with open(os.path.join(ck, "fluid.tmp.npy"), "wb") as f:
-        np.save(f, np.asarray(eng.coupler.state()))
-    os.replace(os.path.join(ck, "fluid.tmp.npy"), os.path.join(ck, "fluid.npy"))
-    write_json(os.path.join(ck, "meta.json"), meta)  # last: marks the checkpoint complete
-
-
-def write_json(path, obj):
-    with open(path + ".tmp", "w") as f:
-        json.dump(obj, f, indent=1, default=float)
-    os.replace(path + ".tmp", path)
-
-
-def write_stage_log(out, rows):
-    keys = ["stage", "i_o_target", "gradient", "time", "stage_time", "lbm_steps", "q", "v_mean", "bed_top",
-            "steady", "mach_max", "wall", "wall_lbm", "wall_mapping", "wall_python", "wall_dem_other"]
-    path = os.path.join(out, "stages.csv")
-    with open(path + ".tmp", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(path + ".tmp", path)
-
-
-def snapshot(out, eng, d, k, name):
-    path = os.path.join(out, "snapshots", "%02d_%s.h5" % (k, name))
-    fy.write_snapshot(path, O, box=((0, 0, 0), (d["L"], d["L"], d["z_sieve"])), engine=eng)
+def snapshot(st, eng, k, name):
+    g = st.geometry
+    path = os.path.join(st.out, "snapshots", "%02d_%s.h5" % (k, name))
+    fy.write_snapshot(path, O, box=((0, 0, 0), (g.L, g.L, g.z_sieve)), engine=eng)
     return path
 
 
@@ -487,96 +477,146 @@ def fluidise_cli():
     return found
 
 
-def analyse(out, p, snaps):
-    exe = fluidise_cli()
-    base = [exe, "analyse"] + snaps + ["--reference", snaps[0], "--layers", str(p["layers"])]
+def analyse(st):
+    """`fluidise analyse` of the series in the layers of the plan (reference: hydrostatic)."""
+    plan = st.bed.plan
+    base = [fluidise_cli(), "analyse"] + st.snapshots + ["--reference", st.snapshots[0], "--layers",
+                                                         str(plan.layers), "--exclude-bottom", repr(plan.boundary)]
     for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
-        r = subprocess.run(base + extra + [os.path.join(out, target)], capture_output=True, text=True)
+        r = subprocess.run(base + extra + [os.path.join(st.out, target)], capture_output=True, text=True)
         if r.returncode != 0:
             raise ColumnError("fluidise analyse failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
-    with open(os.path.join(out, "series.json")) as f:
+        if r.stderr.strip():
+            print(r.stderr.strip(), file=sys.stderr)
+    import json
+    with open(os.path.join(st.out, "series.json")) as f:
         return json.load(f)
 
 
-# ---- main ---------------------------------------------------------------------------------------
+# ---- the run ------------------------------------------------------------------------------------
+def dry_state(st, prog):
+    """Deposition (deposition_mu), then friction mu / mu_wall, each to equilibrium; saved to
+    checkpoint/dry.* for --dry-from."""
+    w0, c0 = time.time(), time.process_time()
+    build_scene(st)
+    st.dry = [dry_equilibrium(st, "deposition (mu = %.2g)" % st.params["deposition_mu"], prog)]
+    set_friction(st.params, st.ids)
+    st.dry.append(dry_equilibrium(st, "friction mu = %.2g" % st.params["mu"], prog))
+    st.wall_dry, st.cpu_dry = time.time() - w0, time.process_time() - c0
+    ck = os.path.join(st.out, "checkpoint")
+    os.makedirs(ck, exist_ok=True)
+    O.save(os.path.join(ck, "dry.tmp.bin.gz"))
+    os.replace(os.path.join(ck, "dry.tmp.bin.gz"), os.path.join(ck, "dry.bin.gz"))
+    write_json(os.path.join(ck, "dry.json"), dict(params={k: st.params.get(k) for k in DRY_KEYS}, ids=st.ids,
+                                                  dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry))
+
+
+def load_dry_state(st, run_dir):
+    """The dry state another run saved; its dry parameters must equal ours."""
+    import json
+    ck = os.path.join(run_dir, "checkpoint")
+    try:
+        with open(os.path.join(ck, "dry.json")) as f:
+            j = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ColumnError("--dry-from %s: no dry state (%s)" % (run_dir, e))
+    ours = json.loads(json.dumps({k: st.params.get(k) for k in DRY_KEYS}))
+    diff = [k for k in DRY_KEYS if ours.get(k) != j["params"].get(k)]
+    if diff:
+        raise ColumnError("--dry-from %s: its dry state has other %s" % (run_dir, ", ".join(
+            "%s (%r, here %r)" % (k, j["params"].get(k), ours.get(k)) for k in diff)))
+    O.load(os.path.join(ck, "dry.bin.gz"))
+    engines(st.params, st.params["damping"])
+    st.ids, st.dry = j["ids"], j["dry"]
+    st.wall_dry, st.cpu_dry = j["wall_dry"], j["cpu_dry"]
+    print("[column] dry state from %s (%d grains)" % (run_dir, len(st.ids)), file=sys.stderr)
+
+
+def saturate(st, prog):
+    """Top sieve above the settled bed, the lattice, the hydrostatic stage, the bed and its layers."""
+    p, geo = st.params, st.geometry
+    pos, r = grain_arrays(st.ids)
+    geo.set_bed_height(fbed.bed_top(pos, r), p["headroom"])  # the settled bed, not the estimate
+    O.bodies.append(utils.wall((0, 0, geo.z_sieve), axis=2, sense=-1, material=O.materials[1]))
+    O.engines[-1].damping = p["damping_wet"]
+    eng = make_engine(st, dem_step(st, 0.0))
+    print("[column] lattice %s = %d cells, dx %.4g mm, dt_LBM %.4g s"
+          % ("x".join(map(str, eng.coupler.grid_size)), geo.cells, geo.dx * 1e3, eng.dt_lbm), file=sys.stderr,
+          flush=True)
+    st.rows = [coupled_stage(st, eng, "hydrostatic", 0.0, prog)]
+    pos, r = grain_arrays(st.ids)
+    h = fbed.bed_top(pos, r)
+    n = fbed.porosity(r, geo.L ** 2, h)
+    gs = p["rho_s"] / p["rho_f"]
+    try:
+        plan = fbed.layer_plan(h, 2 * float(r.max()), p["layers"], p["boundary_dmax"], p["rev_dmax"])
+    except ValueError as e:
+        raise ColumnError("layers: %s" % e)
+    st.bed = Bed(height=h, porosity=n, Gs=gs, i_cr_terzaghi=fbed.terzaghi_icr(gs, n), d32=fbed.sauter_diameter(r),
+                 plan=plan)
+    st.snapshots = [snapshot(st, eng, 0, "hydrostatic")]
+    st.completed = 0
+    print("[column] hydrostatic: porosity %.4f over the bed height %.4g mm -> Terzaghi i_cr = %.4f; analysis: %s"
+          % (n, h * 1e3, st.bed.i_cr_terzaghi, plan.note()), file=sys.stderr, flush=True)
+    return eng
+
+
+def restore(st):
+    """The scene and the fluid of the last completed stage (checkpoint/)."""
+    ck = os.path.join(st.out, "checkpoint")
+    O.load(os.path.join(ck, "scene.bin.gz"))
+    engines(st.params, st.params["damping_wet"])
+    eng = make_engine(st, st.dt_dem)
+    eng.coupler.set_state(np.load(os.path.join(ck, "fluid.npy")))
+    print("[column] resumed %s after stage %d (%s) at t = %.4g s" % (st.out, st.completed, st.rows[-1].stage, O.time),
+          file=sys.stderr)
+    return eng
+
+
+def checkpoint(st, eng):
+    st.write_stage_log()
+    st.save_checkpoint(O.save, eng.coupler.state())
+
+
 def run(a):
     prog = Progress(every=5.0)
     if a["resume"]:
-        out = a["resume"]
-        meta_path = os.path.join(out, "checkpoint", "meta.json")
-        if not os.path.exists(meta_path):
-            raise ColumnError("--resume %s: no completed checkpoint (%s is missing)" % (out, meta_path))
-        with open(meta_path) as f:
-            meta = json.load(f)
-        p = meta["params"]
-        d = derived(p)
-        d.update(z_hi=meta["z_hi"], z_sieve=meta["z_sieve"])
-        O.load(os.path.join(out, "checkpoint", "scene.bin.gz"))
-        ids = meta["ids"]
-        engines(p, p["damping_wet"])
-        eng = make_engine(p, d, ids, meta["dt_dem"])
-        eng.coupler.set_state(np.load(os.path.join(out, "checkpoint", "fluid.npy")))
-        print("[column] resumed %s after stage %d (%s) at t = %.4g s" % (out, meta["completed"],
-              meta["rows"][-1]["stage"], O.time), file=sys.stderr)
+        st = ColumnState.resume(a["resume"])
+        eng = restore(st)
     else:
         p = build_params(a)
-        d = derived(p)
-        out = a["out"] or os.path.join("results", "column-" + p["preset"])
-        est = estimate(p, d)
+        st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
+        est = estimate(p, st.geometry)
         print("[column] preset %s: %d grains, d %.3g-%.3g mm, box %.4g mm wide, dx %.4g mm, lattice %s, "
-              "dt_LBM %.3g s, n_sub ~%d; estimated memory %.2f GB, run time <= %.2f h"
-              % (p["preset"], p["n_grains"], d["curve"].d_min * 1e3, d["curve"].d_max * 1e3, d["L"] * 1e3,
-                 d["dx"] * 1e3, est["lattice"], d["dt_lbm"], est["n_sub"], est["memory_GB"], est["hours_max"]),
-              file=sys.stderr, flush=True)
+              "dt_LBM %.3g s, n_sub <= %d (P-wave bound); estimated memory %.2f GB, run time <= %.2f h"
+              % (p["preset"], p["n_grains"], st.curve.d_min * 1e3, st.curve.d_max * 1e3, st.geometry.L * 1e3,
+                 st.geometry.dx * 1e3, est["lattice"], est["dt_lbm"], est["n_sub"], est["memory_GB"],
+                 est["hours_max"]), file=sys.stderr, flush=True)
         if p["preset"] == "paper" and not a["yes"]:
             print("[column] the paper preset is a long run: add --yes to start it", file=sys.stderr)
             return 3
-        os.makedirs(os.path.join(out, "snapshots"), exist_ok=True)
-        ids = build_scene(p, d)
-        dry = [dry_equilibrium(p, ids, "deposition (mu = 0)", prog)]
-        set_friction(p, ids)
-        dry.append(dry_equilibrium(p, ids, "friction mu = %.2g" % p["mu"], prog))
-        pos, r = grain_arrays(ids)
-        set_height(p, d, float(np.max(pos[:, 2] + r)))  # the settled bed, not the estimate
-        O.bodies.append(utils.wall((0, 0, d["z_sieve"]), axis=2, sense=-1, material=O.materials[1]))
-        O.engines[-1].damping = p["damping_wet"]
-        dt_dem = O.dt
-        eng = make_engine(p, d, ids, dt_dem)
-        print("[column] lattice %s = %d cells, dx %.4g mm, dt_LBM %.4g s, n_sub %d DEM steps of %.3g s"
-              % ("x".join(map(str, eng.coupler.grid_size)), d["cells"], d["dx"] * 1e3, eng.dt_lbm, eng.n_sub,
-                 O.dt), file=sys.stderr, flush=True)
-        row = coupled_stage(p, eng, ids, "hydrostatic", 0.0, 0.0, prog)
-        n, h = porosity(ids, d["L"])
-        gs = p["rho_s"] / p["rho_f"]
-        meta = dict(params=p, paper=PAPER_VALUES, ids=ids, dt_dem=dt_dem, z_hi=d["z_hi"], z_sieve=d["z_sieve"],
-                    grid=list(eng.coupler.grid_size), n_sub=eng.n_sub, porosity=n, bed_height=h, Gs=gs,
-                    i_cr_terzaghi=(gs - 1) * (1 - n), dry=dry, completed=0, rows=[row],
-                    snapshots=[snapshot(out, eng, d, 0, "hydrostatic")])
-        print("[column] hydrostatic: porosity %.4f over the bed height %.4g mm -> Terzaghi i_cr = %.4f"
-              % (n, h * 1e3, meta["i_cr_terzaghi"]), file=sys.stderr, flush=True)
-        write_stage_log(out, meta["rows"])
-        save_checkpoint(out, eng, meta)
-    # stages
+        os.makedirs(os.path.join(st.out, "snapshots"), exist_ok=True)
+        if a["dry_from"]:
+            load_dry_state(st, a["dry_from"])
+        else:
+            dry_state(st, prog)
+        eng = saturate(st, prog)
+        checkpoint(st, eng)
     stop_after = a.get("stop_after")
-    if stop_after is not None and meta["completed"] >= stop_after:
-        print("[column] stopping after stage %d (--stop-after)" % meta["completed"], file=sys.stderr)
+    for k in range(st.completed + 1, len(st.params["stages"]) + 1):
+        if stop_after is not None and st.completed >= stop_after:
+            break
+        st.rows.append(coupled_stage(st, eng, "stage%d" % k, st.i_o(k), prog, head_height=st.rows[0].bed_top,
+                                     G_prev=st.rows[-1].gradient))
+        st.snapshots.append(snapshot(st, eng, k, "stage%d" % k))
+        st.completed = k
+        checkpoint(st, eng)
+    if st.completed < len(st.params["stages"]):
+        print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)
         return 0
-    for k in range(meta["completed"] + 1, len(p["stages"]) + 1):
-        i_o = p["stages"][k - 1] * meta["i_cr_terzaghi"]
-        row = coupled_stage(p, eng, ids, "stage%d" % k, i_o, p["rho_f"] * p["g"] * i_o, prog,
-                            head_height=meta["rows"][0]["bed_top"], G_prev=meta["rows"][-1]["gradient"])
-        meta["snapshots"].append(snapshot(out, eng, d, k, "stage%d" % k))
-        meta["rows"].append(row)
-        meta["completed"] = k
-        write_stage_log(out, meta["rows"])
-        save_checkpoint(out, eng, meta)
-        if stop_after is not None and k >= stop_after:
-            print("[column] stopping after stage %d (--stop-after)" % k, file=sys.stderr)
-            return 0
-    series = analyse(out, p, meta["snapshots"])
     from fluidise import column_report
-    column_report.write(out, series, meta, PAPER_VALUES)
-    print("[column] done: %s (summary.txt, figures/)" % out, file=sys.stderr)
+    column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES)
+    print("[column] done: %s (summary.txt, figures/)" % st.out, file=sys.stderr)
     return 0
 
 

@@ -183,17 +183,18 @@ Coupler& Coupler::operator=(Coupler&&) noexcept = default;
 
 double Coupler::dtLbm() const { return impl_->units.dt(); }
 
-int Coupler::substeps(double dtDem) const {
+int Coupler::substepsFor(double dtLbm, double dtDem) {
     if (!(dtDem > 0)) throw std::invalid_argument("Coupler: the DEM time step must be > 0");
-    const double ratio = dtLbm() / dtDem;
+    if (!(dtLbm > 0)) throw std::invalid_argument("Coupler: the LBM time step must be > 0");
+    const double ratio = dtLbm / dtDem;
     long n = std::lround(ratio);
     if (n < 1) {
         std::ostringstream m;
-        m << "Coupler: the DEM step " << dtDem << " s exceeds twice the LBM step " << dtLbm()
+        m << "Coupler: the DEM step " << dtDem << " s exceeds twice the LBM step " << dtLbm
           << " s (n_sub = round(dt_LBM/dt_DEM) = 0): lower O.dt, or raise tau or dx";
         throw std::invalid_argument(m.str());
     }
-    if (dtLbm() / double(n) > dtDem * (1 + 1e-12)) ++n; // never lengthen the DEM step the user chose
+    if (dtLbm / double(n) > dtDem * (1 + 1e-12)) ++n; // never lengthen the DEM step the user chose
     return int(n);
 }
 
@@ -285,6 +286,10 @@ std::array<double, 3> Coupler::seepage() const {
 }
 
 double Coupler::maxMach() const { return impl_->solver.mach(); }
+
+double Coupler::speedLimit() const {
+    return impl_->units.velocityToSI(impl_->solver.params().machLimit / std::sqrt(3.0));
+}
 double Coupler::time() const { return double(impl_->solver.stepCount()) * dtLbm(); }
 std::int64_t Coupler::lbmStep() const { return std::int64_t(impl_->solver.stepCount()); }
 

@@ -69,7 +69,10 @@ public:
 
     double dtLbm() const;                      //!< LBM time step [s]
     //! DEM steps per LBM step, round(dt_LBM / dt_DEM); throws if < 1 (saying what to change).
-    int substeps(double dtDem) const;
+    int substeps(double dtDem) const { return substepsFor(dtLbm(), dtDem); }
+    //! The one rule for n_sub: round(dtLbm / dtDem), raised by one if dtLbm / n_sub would exceed
+    //! dtDem (the DEM step is never lengthened); throws std::invalid_argument if it is < 1.
+    static int substepsFor(double dtLbm, double dtDem);
     std::array<int, 3> gridSize() const;       //!< lattice cells per axis
 
     //! Maps the \p n spheres (SI, row-major (n,3) arrays) and advances \p lbmSteps LBM steps.
@@ -98,6 +101,9 @@ public:
     //! The seepage in force: {G [Pa/m], z_bottom, z_top} with the bounds snapped to the cell layers.
     std::array<double, 3> seepage() const;
     double maxMach() const;                     //!< u_max / c_s on the lattice after the last step
+    //! The largest fluid speed the solver accepts [m/s]: its Mach limit times c_s, in SI (beyond it
+    //! step() throws). A bound on the speeds a coupled run can reach without stopping.
+    double speedLimit() const;
     double time() const;                        //!< simulated fluid time [s]
     std::int64_t lbmStep() const;               //!< LBM steps done
 

@@ -5,9 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "snapshot/BedTop.hpp"
 #include "snapshot/SnapshotIO.hpp"
 #include "yade_engine/SnapshotArrays.hpp"
 #ifdef FLUIDISE_HAVE_COUPLER
+#include "lbm/Units.hpp"
 #include "yade_engine/Coupler.hpp"
 #endif
 
@@ -168,6 +170,15 @@ py::dict readSnapshotToDict(const std::string& path) {
     return d;
 }
 
+//! snapshot::bedTop of (n,3) positions and n radii (ValueError on mismatched shapes).
+double bedTopOf(const CArray<double>& pos, const CArray<double>& radius) {
+    if (pos.ndim() != 2 || pos.shape(1) != 3 || radius.ndim() != 1 || radius.shape(0) != pos.shape(0))
+        throw std::invalid_argument("bed_top: need positions (n,3) and radii (n)");
+    std::vector<snapshot::Vec3> p(static_cast<std::size_t>(pos.shape(0)));
+    for (std::size_t k = 0; k < p.size(); ++k) p[k] = {pos.at(k, 0), pos.at(k, 1), pos.at(k, 2)};
+    return snapshot::bedTop(p, std::vector<double>(radius.data(), radius.data() + radius.size()), 2);
+}
+
 } // namespace
 
 PYBIND11_MODULE(_fluidise, m) {
@@ -179,7 +190,13 @@ PYBIND11_MODULE(_fluidise, m) {
           "coupler its slice profile goes to /fluid, and with fields=True its 3D fields to /fluid/field.");
     m.def("read_snapshot", &readSnapshotToDict, py::arg("path"),
           "Read and validate a schema-v1 snapshot into a dict of NumPy arrays (SnapshotError naming the dataset).");
+    m.def("bed_top", &bedTopOf, py::arg("position"), py::arg("radius"),
+          "The bed top [m]: max over the spheres of z + r (snapshot::bedTop, the analysis's definition).");
 #ifdef FLUIDISE_HAVE_COUPLER
+    m.def("lbm_time_step", &lbm::Units::dtFromTau, py::arg("tau"), py::arg("nu"), py::arg("dx"),
+          "LBM step dt = (tau - 1/2) dx^2 / (3 nu) [s] (lbm::Units::dtFromTau; ValueError if tau <= 1/2).");
+    m.def("substeps", &Coupler::substepsFor, py::arg("dt_lbm"), py::arg("dt_dem"),
+          "DEM steps per LBM step n_sub (Coupler::substepsFor: round, never lengthening the DEM step).");
     py::class_<CouplerParams>(m, "CouplerParams", "Parameters of the coupled fluid (SI units)")
         .def(py::init<>())
         .def_readwrite("box_min", &CouplerParams::boxMin)
@@ -218,6 +235,7 @@ PYBIND11_MODULE(_fluidise, m) {
              "mean upward excess-pressure gradient [Pa/m] over [z_bottom, z_top) [m] (see Coupler.hpp)")
         .def("seepage", &Coupler::seepage, "(G [Pa/m], z_bottom, z_top) with the bounds on cell faces")
         .def("max_mach", &Coupler::maxMach)
+        .def_property_readonly("speed_limit", &Coupler::speedLimit, "Mach limit x c_s [m/s]")
         .def("timings",
              [](const Coupler& c) {
                  const CouplerTimings& t = c.timings();

@@ -28,3 +28,7 @@ set_tests_properties(column_run column_resume_run column_physics column_resume_c
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)
 set_tests_properties(column_psd PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+
+# The column's physics without YADE (fluidise.bed, fluidise.dem_step, fluidise.column): analytical values.
+add_test(NAME column_package COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_column_package.py)
+set_tests_properties(column_package PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")

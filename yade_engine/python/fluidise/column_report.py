@@ -37,32 +37,41 @@ def sigma_ratio(series):
 
 
 def onset(series, meta):
-    """Measured onset. i_cr: the zero of a least-squares line through the bed's sigma'_zz/sigma'_zz0
-    against i_o over the stages before the bed fails (stage 1 up to the stage of the lowest ratio;
-    Terzaghi's picture is 1 - i_o/i_cr); ``stage``, the onset state, is that lowest-ratio stage (the
-    last one before the bed lifts: interpolating across the failure would mix two different states). Also
-    the crossing of sigma'/sigma'0 = 0.05 found by ``fluidise analyse --critical`` (None if a bed pressed
-    against the top sieve never gets there)."""
+    """The measured onset, as ``fluidise analyse --critical`` defines it (analysis/CriticalOnset.hpp, the
+    one definition): ``i_cr`` the zero of the least-squares line through the bed's sigma'_zz/sigma'_zz0
+    against i_hyd before failure, ``stage`` the onset state (the last stage before the bed lifts); also
+    the crossing of sigma'/sigma'0 = 0.05 (None if a bed pressed against the top sieve never gets
+    there) and the i_hyd where the bed's R falls below 1."""
+    bed = series.get("critical", {}).get("bed", {})
+    trend = bed.get("trend") or {}
+    c = bed.get("sigma_ratio")
+    return dict(i_cr=trend.get("i_cr"), stage=trend.get("stage"), i_cr_sigma5=c["i_hyd"] if c else None,
+                R_crossing=(bed.get("R") or {}).get("i_hyd"))
+
+
+def flow_curve(meta):
+    """Darcy conductivity K = q / i [m/s] from the stages below Terzaghi's i_cr (least squares through
+    the origin) and Kozeny-Carman's and Ergun's at the bed's porosity and Sauter diameter."""
+    from . import bed as fbed
     rows = meta["rows"]
-    i_o = [r["i_o_target"] for r in rows]
-    bed = _bed_series(series, "sigma_zz")
-    ratio = [b / bed[0] if bed[0] else None for b in bed]
-    valid = [k for k in range(1, len(ratio)) if ratio[k] is not None]
-    fit = None
-    if valid:
-        k_min = min(valid, key=lambda k: ratio[k])
-        pts = [(i_o[k], ratio[k]) for k in range(1, k_min + 1) if ratio[k] is not None and ratio[k] < 0.95]
-        if len(pts) >= 2:
-            n = len(pts)
-            mx = sum(p[0] for p in pts) / n
-            my = sum(p[1] for p in pts) / n
-            sxx = sum((p[0] - mx) ** 2 for p in pts)
-            slope = sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else 0.0
-            if slope < 0:
-                fit = mx - my / slope
-    c = series.get("critical", {}).get("bed", {}).get("sigma_ratio")
-    return dict(i_cr=fit, stage=k_min if valid else None, i_cr_sigma5=c["i_hyd"] if c else None,
-                R_crossing=(series.get("critical", {}).get("bed", {}).get("R") or {}).get("i_hyd"))
+    pre = [r for r in rows[1:] if r["i_o_target"] < meta["i_cr_terzaghi"]]
+    if not pre:
+        return None
+    k, dev = fbed.darcy_conductivity([r["i_o_target"] for r in pre], [r["q"] for r in pre])
+    n, d32 = meta["porosity"], meta["bed"]["d32"]
+    nu, g = meta["params"]["nu_f"], meta["params"]["g"]
+    kc = fbed.kozeny_carman_conductivity(n, d32, nu, g)
+    return dict(K_darcy=k, K_darcy_max_deviation=dev, K_kozeny_carman=kc, K_ergun=fbed.ergun_conductivity(n, d32, nu, g),
+                K_ratio_kozeny_carman=k / kc, stages=len(pre))
+
+
+def _interior_s2(series):
+    """S2 of the hydrostatic void ratios without the top (free-surface) layer; None with < 3 layers."""
+    e = [l.get("e") for l in series["snapshots"][0]["layers"]][1:]
+    if len(e) < 2 or any(v is None for v in e):
+        return None
+    m = sum(e) / len(e)
+    return sum((v - m) ** 2 for v in e) / (len(e) - 1)
 
 
 def summary(series, meta, paper):
@@ -80,6 +89,15 @@ def summary(series, meta, paper):
            for k in ("R", "Ms", "Z", "Z50", "B_R", "Sc")}
     bed.update({k + "_rest": _bed_series(series, k)[0] for k in ("R", "Ms", "Z", "Z50", "Sc")})
     bed["S2_rest"] = series["snapshots"][0]["bed"].get("S2")
+    bed["S2_rest_below_top"] = _interior_s2(series)
+    rows = meta["rows"]
+    plan = meta["bed"]["plan"]
+    timing = dict(wall_dry=meta.get("wall_dry", 0.0), cpu_dry=meta.get("cpu_dry", 0.0),
+                  wall_wet=sum(r["wall"] for r in rows), cpu_wet=sum(r.get("cpu", 0.0) for r in rows),
+                  wall_lbm=sum(r["wall_lbm"] for r in rows), wall_mapping=sum(r["wall_mapping"] for r in rows),
+                  wall_python=sum(r["wall_python"] for r in rows),
+                  wall_dem=sum(r["wall_dem_other"] for r in rows))
+    timing["wall_total"] = timing["wall_dry"] + timing["wall_wet"]
     return dict(
         preset=meta["params"].get("preset"), n_grains=len(meta["ids"]), porosity=meta["porosity"],
         bed_height_m=meta["bed_height"], Gs=meta["Gs"], i_cr_terzaghi=meta["i_cr_terzaghi"],
@@ -88,8 +106,17 @@ def summary(series, meta, paper):
         onset_i_o=meta["rows"][s]["i_o_target"] if s is not None else None,
         i_cr_ratio=(on["i_cr"] / meta["i_cr_terzaghi"]) if on["i_cr"] else None,
         stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], steady=r["steady"],
-                     time_s=r["stage_time"], bed_top_m=r["bed_top"]) for r in meta["rows"]],
-        bed=bed, layers=layers, paper=paper)
+                     time_s=r["stage_time"], bed_top_m=r["bed_top"], n_sub=r.get("n_sub"),
+                     wall_s=r["wall"]) for r in meta["rows"]],
+        bed=bed, layers=layers, paper=paper, layer_plan=plan, layer_note=_plan_note(plan),
+        flow=flow_curve(meta), dry=meta.get("dry"), timing=timing,
+        overlap_max_d=max(r.get("overlap_max_d", 0.0) for r in rows),
+        n_sub=[r.get("n_sub") for r in rows], dt_dem=[r.get("dt_dem") for r in rows])
+
+
+def _plan_note(plan):
+    from .bed import LayerPlan
+    return LayerPlan(**plan).note()
 
 
 def _fmt(v, f="%.3f"):
@@ -113,7 +140,24 @@ def summary_text(sm):
         "%-38s %10s   %.1f" % ("Zavg at onset (bed)", _fmt(sm["bed"]["Z_onset"]), p["Z_onset"]),
         "%-38s %10s   %d" % ("Z50 at onset (bed)", _fmt(sm["bed"]["Z50_onset"], "%.1f"), p["Z50_onset"]),
         "%-38s %10s   %.3g" % ("void-ratio homogeneity S2 at rest", _fmt(sm["bed"]["S2_rest"], "%.3g"), p["S2"]),
+        "%-38s %10s" % ("  the same without the top layer", _fmt(sm["bed"]["S2_rest_below_top"], "%.3g")),
         "(onset state: %s, i_o = %s, the last stage before the bed lifts)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])),
+        "",
+        "layers: " + sm["layer_note"],
+    ]
+    fl = sm["flow"]
+    if fl:
+        lines.append("flow curve below i_cr (%d stages): Darcy K = %.4g mm/s (points within %.1f %% of the line); "
+                     "Kozeny-Carman %.4g mm/s (ratio %.3f), Ergun %.4g mm/s"
+                     % (fl["stages"], 1e3 * fl["K_darcy"], 100 * fl["K_darcy_max_deviation"], 1e3 * fl["K_kozeny_carman"],
+                        fl["K_ratio_kozeny_carman"], 1e3 * fl["K_ergun"]))
+    tm = sm["timing"]
+    lines += [
+        "largest grain overlap %.3g d; DEM steps per LBM step %s; wall time %.0f s (dry %.0f s, coupled %.0f s: "
+        "LBM %.0f, mapping %.0f, Python %.0f, DEM and the rest %.0f)"
+        % (sm["overlap_max_d"], "%d-%d" % (min(x for x in sm["n_sub"] if x), max(x for x in sm["n_sub"] if x)),
+           tm["wall_total"], tm["wall_dry"], tm["wall_wet"], tm["wall_lbm"], tm["wall_mapping"], tm["wall_python"],
+           tm["wall_dem"]),
         "",
         "per layer (1 = top)    Z rest  Z onset  Z50 on  Ms onset  R onset  B_R onset %  sliding onset",
     ]

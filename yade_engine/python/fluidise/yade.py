@@ -26,6 +26,7 @@ import time
 import numpy as np
 
 from . import _fluidise
+from .bed import bed_top
 from .progress import Progress
 from .snapshot import gravity_of, sphere_ids, write_snapshot  # noqa: F401  (write_snapshot re-exported)
 
@@ -91,9 +92,8 @@ class PsmEngine:
     def set_seepage(self, gradient, z_bottom, z_top=None, head_height=None):
         """Impose upward seepage: a mean excess-pressure gradient ``gradient`` = -dp/dz [Pa/m] (rho_f g i
         for a hydraulic gradient i) between ``z_bottom`` and ``z_top`` [m]. With ``z_top=None`` the top
-        follows the bed at every exchange (the 99.5th percentile of the coupled grains' tops z + r, so a
-        few grains thrown above the surface do not stretch it): the gradient then acts over the current
-        bed height. The lattice carries only the deviations from the mean gradient (see
+        follows the bed at every exchange (the highest top z + r of the coupled grains, ``bed_top``): the
+        gradient then acts over the current bed height. The lattice carries only the deviations from the mean gradient (see
         ``Coupler::setSeepage``); snapshots get the full excess pressure. ``gradient=0`` removes it.
         ``head_height`` [m] (with ``z_top=None``): keep the total excess-pressure drop at
         ``gradient * head_height`` (a constant-head permeameter, i_o = head loss / initial sample height):
@@ -103,10 +103,10 @@ class PsmEngine:
         self._apply_seepage(self.gather()[0] if z_top is None else None)
 
     def bed_top(self, pos=None):
-        """Top of the coupled bed [m]: the 99.5th percentile of z + r over the coupled grains."""
+        """Top of the coupled bed [m]: max of z + r over the coupled grains (fluidise.bed.bed_top)."""
         if pos is None:
             pos = self.gather()[0]
-        return float(np.quantile(pos[:, 2] + self.radius, 0.995)) if len(self.radius) else 0.0
+        return bed_top(pos, self.radius) if len(self.radius) else 0.0
 
     def _apply_seepage(self, pos):
         G, z0, z1, head = self._seepage
@@ -179,8 +179,24 @@ class PsmEngine:
         self.n_sub = self.coupler.substeps(dt_dem)
         self.O.dt = self.coupler.dt_lbm / self.n_sub
         setattr(builtins, self.name, self)  # PyRunner commands run in YADE's global namespace
-        return PyRunner(command="%s.exchange()" % self.name, iterPeriod=self.n_sub, initRun=True,
-                        label=self.name + "_runner")
+        self._runner = PyRunner(command="%s.exchange()" % self.name, iterPeriod=self.n_sub, initRun=True,
+                                label=self.name + "_runner")
+        return self._runner
+
+    def set_dem_step(self, dt_dem):
+        """Change the DEM step between exchanges (call it after ``advance``, when the loads of the last
+        exchange have acted for exactly n_sub steps): n_sub = substeps(dt_LBM, dt_dem), O.dt = dt_LBM /
+        n_sub, and the next exchange happens at the next DEM step. Returns n_sub."""
+        if self.n_sub is None:
+            raise RuntimeError("PsmEngine.set_dem_step: attach() (or add runner()) first")
+        n = self.coupler.substeps(float(dt_dem))
+        if n != self.n_sub:
+            self.n_sub = n
+            self.O.dt = self.coupler.dt_lbm / n
+            r = self._runner
+            r.iterPeriod = n
+            r.iterLast = self.O.iter - n  # due at the next step, then every n steps
+        return n
 
     def attach(self, dt_dem=None):
         """Insert the runner just before NewtonIntegrator in O.engines (the recommended place)."""

@@ -1,0 +1,331 @@
+# SPDX-License-Identifier: MIT
+"""The fluidisation column's error against run time: a ladder of settings, one change at a time from a
+base case (the demo preset), each run to its end, then one table, one figure and a conclusion.
+
+usage: /usr/bin/python3 scripts/column_convergence.py OUT [--only NAME,...] [--list] [--report]
+           [--yade yade] [--jobs 2]
+
+Resumable: a run with a summary is done; a run with a checkpoint continues with --resume; any other is
+started again from scratch. Runs that change only the wet stages (lattice, fluid model, wet damping)
+start from the base case's dry state (--dry-from), so the difference they show is theirs alone. Output
+in OUT: runs/NAME/ (each a full column output), convergence.csv (one row per run), convergence.md (the
+table and the conclusion), convergence.png (difference against wall time), progress.log.
+
+The conclusion: for each quantity, the seed spread (max - min over the seeds of the base case) is the
+noise; within each ladder (stiffness, resolution, bed size, ...) the reference is the stiffest / finest
+/ largest run that finished, and the cheapest setting whose value lies within the seed spread of the
+reference is named, quantity by quantity.
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "fluidisation_column.py")
+
+# ---- the ladder: (name, ladder, value, --set overrides, dry state from, extra args) -------------------
+# The base case is the demo preset (2000 grains, E = 0.3 MPa, 5 cells per d_min, BGK tau 0.56 with the
+# Eq. 28 operator, wet local damping 0.05, frictionless deposition, seed 7). Listed in the order they
+# run: the seeds first (they set the noise), the cheap wet variations next, the costly ones last.
+RUNS = [
+    ("base", "seed", 7, {}, None, []),
+    ("seed8", "seed", 8, {"seed": 8}, None, []),
+    ("seed9", "seed", 9, {"seed": 9}, None, []),
+    ("cells4", "cells_dmin", 4, {"cells_dmin": 4.0}, "base", []),
+    ("trt_eq33", "fluid model", "TRT / Eq. 33", {"collision": "trt", "solid_operator": "solid-eq"}, "base", []),
+    ("damping0", "wet damping", 0.0, {"damping_wet": 0.0}, "base", []),
+    ("E3MPa", "young", 3e6, {"young": 3e6}, None, []),
+    ("depmu03", "deposition", "mu = 0.3", {"deposition_mu": 0.3}, None, []),
+    ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),
+    ("E30MPa", "young", 3e7, {"young": 3e7}, None, []),
+    ("tall", "bed size", 7200, {"n_grains": 7200}, None, []),
+    ("E300MPa_rest", "young (rest)", 3e8, {"young": 3e8}, None, ["--stop-after", "0"]),
+]
+BASE_VALUES = {"seed": 7, "cells_dmin": 5, "fluid model": "BGK / Eq. 28", "wet damping": 0.05, "young": 3e5,
+               "deposition": "mu = 0", "bed size": 2000, "young (rest)": 3e5}
+
+# quantities compared (summary.json paths) and how they are printed
+QUANTITIES = [
+    ("i_cr", "i_cr measured", "%.3f"),
+    ("i_cr_terzaghi", "i_cr Terzaghi", "%.3f"),
+    ("K_ratio", "K_Darcy / K_KC", "%.3f"),
+    ("Z_rest", "Z rest", "%.3f"),
+    ("Ms_onset", "Ms onset", "%.3f"),
+    ("R_onset", "R onset", "%.3f"),
+    ("Z_onset", "Z onset", "%.3f"),
+    ("B_R_onset", "B_R onset %", "%.1f"),
+    ("Sc_onset", "sliding onset", "%.3f"),
+    ("overlap_max_d", "overlap/d max", "%.2g"),
+]
+
+
+def log(out, msg):
+    line = "[convergence %s] %s" % (time.strftime("%H:%M:%S"), msg)
+    print(line, file=sys.stderr, flush=True)
+    with open(os.path.join(out, "progress.log"), "a") as f:
+        f.write(line + "\n")
+
+
+def run_dir(out, name):
+    return os.path.join(out, "runs", name)
+
+
+def state(out, name):
+    d = run_dir(out, name)
+    if os.path.exists(os.path.join(d, "summary.json")):
+        return "done"
+    if os.path.exists(os.path.join(d, "checkpoint", "meta.json")):
+        with open(os.path.join(d, "checkpoint", "meta.json")) as f:
+            meta = json.load(f)
+        stop = next((int(x[1]) for x in [r[5] for r in RUNS if r[0] == name] if x and x[0] == "--stop-after"), None)
+        if stop is not None and meta["completed"] >= stop:
+            return "done"
+        return "resume"
+    return "new"
+
+
+def launch(out, run, yade, jobs):
+    name, _, _, sets, dry_from, extra = run
+    d = run_dir(out, name)
+    st = state(out, name)
+    if st == "done":
+        return 0
+    if st == "resume":
+        cmd = [yade, "-j%d" % jobs, "-n", "-x", SCRIPT, "--resume", d] + [a for a in extra if a != "--yes"]
+    else:
+        if os.path.exists(d):
+            subprocess.run(["rm", "-rf", d], check=True)
+        os.makedirs(os.path.dirname(d), exist_ok=True)
+        cmd = [yade, "-j%d" % jobs, "-n", "-x", SCRIPT, "--preset", "demo", "--out", d] + extra
+        for k, v in sets.items():
+            cmd += ["--set", "%s=%r" % (k, v)]
+        if dry_from:
+            if state(out, dry_from) == "new":
+                log(out, "%s: needs the dry state of %s, which has not run yet; skipped" % (name, dry_from))
+                return 1
+            cmd += ["--dry-from", run_dir(out, dry_from)]
+    log(out, "%s: %s (%s)" % (name, st, " ".join(cmd)))
+    t0 = time.time()
+    with open(d + ".log", "a") as f:
+        r = subprocess.run(cmd, stdout=f, stderr=f)
+    log(out, "%s: exit %d after %.0f s (log %s.log)" % (name, r.returncode, time.time() - t0, d))
+    return r.returncode
+
+
+def record(out, run):
+    """One row of the table from a finished run, or None."""
+    name, ladder, value, sets, dry_from, _ = run
+    d = run_dir(out, name)
+    path = os.path.join(d, "summary.json")
+    meta_path = os.path.join(d, "checkpoint", "meta.json")
+    if not os.path.exists(meta_path):
+        return None
+    with open(meta_path) as f:
+        meta = json.load(f)
+    row = dict(name=name, ladder=ladder, value=value, dry_from=dry_from or "")
+    rows = meta["rows"]
+    wall_wet = sum(r["wall"] for r in rows)
+    row.update(wall_total=meta.get("wall_dry", 0.0) + wall_wet, wall_dry=meta.get("wall_dry", 0.0), wall_wet=wall_wet,
+               wall_lbm=sum(r["wall_lbm"] for r in rows), wall_mapping=sum(r["wall_mapping"] for r in rows),
+               wall_python=sum(r["wall_python"] for r in rows), wall_dem=sum(r["wall_dem_other"] for r in rows),
+               cpu_total=meta.get("cpu_dry", 0.0) + sum(r.get("cpu", 0.0) for r in rows),
+               n_sub_min=min(r["n_sub"] for r in rows), n_sub_max=max(r["n_sub"] for r in rows),
+               steady="".join("y" if r["steady"] else "n" for r in rows),
+               dry_reached=all(x.get("reached") for x in meta["dry"]),
+               overlap_max_d=max(r["overlap_max_d"] for r in rows), porosity=meta["bed"]["porosity"],
+               i_cr_terzaghi=meta["bed"]["i_cr_terzaghi"], layers=meta["bed"]["plan"]["layers"])
+    if os.path.exists(path):
+        with open(path) as f:
+            sm = json.load(f)
+        b = sm["bed"]
+        row.update(i_cr=sm["i_cr_measured"], K_ratio=(sm["flow"] or {}).get("K_ratio_kozeny_carman"),
+                   K_darcy=(sm["flow"] or {}).get("K_darcy"), K_KC=(sm["flow"] or {}).get("K_kozeny_carman"),
+                   K_ergun=(sm["flow"] or {}).get("K_ergun"), Z_rest=b["Z_rest"], Ms_onset=b["Ms_onset"],
+                   R_onset=b["R_onset"], Z_onset=b["Z_onset"], B_R_onset=b["B_R_onset"], Sc_onset=b["Sc_onset"],
+                   onset_stage=sm["onset_stage"], complete=True)
+    else:  # a rest-state-only run: Z at rest from its hydrostatic snapshot's analysis
+        row.update(complete=False, Z_rest=rest_z(d, meta))
+    return row
+
+
+def rest_z(d, meta):
+    """Z of the analysed layers of the hydrostatic snapshot (a run stopped after it)."""
+    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+    plan = meta["bed"]["plan"]
+    r = subprocess.run([exe, "analyse", meta["snapshots"][0], "--layers", str(plan["layers"]), "--exclude-bottom",
+                        repr(plan["boundary"]), "--format", "json"], capture_output=True, text=True)
+    if r.returncode != 0:
+        return None
+    return json.loads(r.stdout)["snapshots"][0]["bed"].get("Z")
+
+
+def spread(rows, key):
+    vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get(key) is not None]
+    return (max(vals) - min(vals)) if len(vals) >= 2 else None
+
+
+def reference_of(rows, ladder):
+    """The stiffest / finest / largest finished run of a ladder (the base counts as its first rung)."""
+    rung = [r for r in rows if r["ladder"] == ladder or (r["name"] == "base" and ladder != "seed")]
+    num = [r for r in rung if isinstance(ladder_value(r, ladder), (int, float))]
+    if not num:
+        return None
+    return max(num, key=lambda r: ladder_value(r, ladder))
+
+
+def ladder_value(r, ladder):
+    return BASE_VALUES[ladder] if r["name"] == "base" else r["value"]
+
+
+def report(out):
+    rows = [x for x in (record(out, run) for run in RUNS) if x]
+    if not rows:
+        return
+    keys = sorted({k for r in rows for k in r}, key=lambda k: (k not in ("name", "ladder", "value"), k))
+    path = os.path.join(out, "convergence.csv")
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
+    spreads = {k: spread(rows, k) for k, _, _ in QUANTITIES}
+    base = next((r for r in rows if r["name"] == "base"), None)
+    lines = ["| run | varied | value | " + " | ".join(lab for _, lab, _ in QUANTITIES) + " | wall [min] | steady |",
+             "|" + "---|" * (len(QUANTITIES) + 5)]
+    for r in rows:
+        cells = []
+        for k, _, fmt in QUANTITIES:
+            v = r.get(k)
+            cell = "-" if v is None else fmt % v
+            if v is not None and base and r is not base and base.get(k) is not None and k != "overlap_max_d":
+                cell += " (%+.3g)" % (v - base[k])
+            cells.append(cell)
+        lines.append("| %s | %s | %s | %s | %.1f | %s |" % (r["name"], r["ladder"], ladder_value(r, r["ladder"]),
+                                                         " | ".join(cells), r["wall_total"] / 60, r["steady"]))
+    lines += ["", "Differences in brackets are to the base case. Seed spread (max - min over %d seeds): %s" % (
+        sum(1 for r in rows if r["ladder"] == "seed"),
+        ", ".join("%s %s" % (lab, "-" if spreads[k] is None else fmt % spreads[k]) for k, lab, fmt in QUANTITIES)), ""]
+    lines += conclusion(rows, spreads)
+    text = "\n".join(lines) + "\n"
+    with open(os.path.join(out, "convergence.md.tmp"), "w") as f:
+        f.write(text)
+    os.replace(os.path.join(out, "convergence.md.tmp"), os.path.join(out, "convergence.md"))
+    figure(out, rows, spreads)
+    print(text)
+
+
+def conclusion(rows, spreads):
+    out = ["Conclusion (cheapest setting within the seed spread of the ladder's reference, per quantity):"]
+    for ladder in ("young", "cells_dmin", "bed size", "fluid model", "wet damping", "deposition"):
+        ref = reference_of(rows, ladder) if ladder in ("young", "cells_dmin", "bed size") else None
+        rung = [r for r in rows if r["ladder"] == ladder or r["name"] == "base"]
+        if len(rung) < 2:
+            out.append("- %s: not run yet" % ladder)
+            continue
+        if ref is None:  # a categorical choice: is the alternative inside the base's noise?
+            alt = [r for r in rung if r["name"] != "base"]
+            parts = []
+            for k, lab, fmt in QUANTITIES:
+                if spreads.get(k) is None or k in ("overlap_max_d",):
+                    continue
+                for r in alt:
+                    b = next(x for x in rung if x["name"] == "base")
+                    if r.get(k) is None or b.get(k) is None:
+                        continue
+                    dv = r[k] - b[k]
+                    parts.append("%s %s%s" % (lab, fmt % dv, "" if abs(dv) <= spreads[k] else " (outside)"))
+            out.append("- %s (%s against the base): %s" % (ladder, ", ".join(str(r["value"]) for r in alt),
+                                                        "; ".join(parts) or "no comparable values"))
+            continue
+        parts = []
+        for k, lab, fmt in QUANTITIES:
+            if spreads.get(k) is None or ref.get(k) is None or k == "overlap_max_d":
+                continue
+            ok = [r for r in rung if r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
+            cheapest = min(ok, key=lambda r: r["wall_total"]) if ok else None
+            parts.append("%s: %s" % (lab, "%s (%.0f min)" % (ladder_value(cheapest, ladder), cheapest["wall_total"] / 60)
+                                     if cheapest else "none"))
+        out.append("- %s (reference %s = %s): %s" % (ladder, ref["name"], ladder_value(ref, ladder), "; ".join(parts)))
+    return out
+
+
+def figure(out, rows, spreads):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    qs = [(k, lab) for k, lab, _ in QUANTITIES if spreads.get(k) and k != "overlap_max_d"]
+    if not qs:
+        return
+    base = next((r for r in rows if r["name"] == "base"), None)
+    ncol = 3
+    nrow = int(math.ceil(len(qs) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.3 * nrow), squeeze=False)
+    markers = {"seed": "o", "young": "s", "cells_dmin": "^", "bed size": "D", "fluid model": "v",
+               "wet damping": "<", "deposition": ">", "young (rest)": "x"}
+    for ax, (k, lab) in zip(axes.flat, qs):
+        for r in rows:
+            if r.get(k) is None or base is None or base.get(k) is None:
+                continue
+            ax.plot(r["wall_total"] / 60, abs(r[k] - base[k]) / spreads[k], markers.get(r["ladder"], "o"),
+                    label=r["name"])
+            ax.annotate(r["name"], (r["wall_total"] / 60, abs(r[k] - base[k]) / spreads[k]), fontsize=6)
+        ax.axhline(1.0, color="k", ls="--", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time [min]")
+        ax.set_ylabel("|%s - base| / seed spread" % lab)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(qs):]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "convergence.tmp.png"), dpi=100)
+    os.replace(os.path.join(out, "convergence.tmp.png"), os.path.join(out, "convergence.png"))
+    plt.close(fig)
+
+
+def main(argv):
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if argv else 2
+    out = argv[0]
+    only, yade, jobs, listing, report_only = None, "yade", 2, False, False
+    it = iter(argv[1:])
+    for tok in it:
+        if tok == "--only":
+            only = next(it).split(",")
+        elif tok == "--yade":
+            yade = next(it)
+        elif tok == "--jobs":
+            jobs = int(next(it))
+        elif tok == "--list":
+            listing = True
+        elif tok == "--report":
+            report_only = True
+        else:
+            print("column_convergence: unknown argument %r (see --help)" % tok, file=sys.stderr)
+            return 2
+    names = [r[0] for r in RUNS]
+    if only and any(n not in names for n in only):
+        print("column_convergence: --only: unknown run(s) %s (runs: %s)" % (
+            ", ".join(n for n in only if n not in names), ", ".join(names)), file=sys.stderr)
+        return 2
+    os.makedirs(out, exist_ok=True)
+    if listing:
+        for r in RUNS:
+            print("%-14s %-12s %-14s %s" % (r[0], r[1], r[2], state(out, r[0])))
+        return 0
+    if not report_only:
+        for run in RUNS:
+            if only and run[0] not in only:
+                continue
+            launch(out, run, yade, jobs)
+            report(out)
+    report(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,119 @@
+# SPDX-License-Identifier: MIT
+"""Quantities of a settled granular bed that need no YADE, each defined once (SI units).
+
+- ``bed_top``: the highest grain top, max(z + r) (DESIGN.md; the same C++ function as the analysis's
+  layer binning, ``snapshot::bedTop``).
+- ``porosity``: 1 - V_s / (A H) with H = bed_top - floor: the porosity that makes Terzaghi's
+  ``terzaghi_icr`` exactly the one-dimensional momentum balance of a bed under a head loss i_o H.
+- ``layer_plan``: how many slabs of at least ``rev_dmax`` d_max fit above the excluded boundary layer
+  (the REV rule of Haq et al. 2023, section 3.2).
+- ``darcy_conductivity``, ``kozeny_carman_conductivity``, ``ergun_conductivity``: the flow curve's
+  hydraulic conductivity against the classical estimates at the bed's porosity.
+"""
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from . import _fluidise
+
+
+def bed_top(position, radius):
+    """max over the grains of z + r [m] (position (n,3) [m], radius (n) [m])."""
+    pos = np.ascontiguousarray(position, dtype=float).reshape(-1, 3)
+    return float(_fluidise.bed_top(pos, np.ascontiguousarray(radius, dtype=float)))
+
+
+def solid_volume(radius):
+    """Sum of the sphere volumes [m^3]."""
+    r = np.asarray(radius, dtype=float)
+    return float(np.sum(4.0 / 3.0 * math.pi * r ** 3))
+
+
+def porosity(radius, area, height):
+    """1 - V_s / (area x height): the bed's mean porosity over [floor, floor + height]."""
+    if not (area > 0 and height > 0):
+        raise ValueError("porosity: area %g m^2 and height %g m must be > 0" % (area, height))
+    return 1.0 - solid_volume(radius) / (area * height)
+
+
+def terzaghi_icr(gs, n):
+    """Terzaghi's critical gradient (Gs - 1)(1 - n): the head loss per unit bed height whose seepage
+    force carries the bed's buoyant weight (Gs = rho_s / rho_f, n the porosity over that height)."""
+    return (gs - 1.0) * (1.0 - n)
+
+
+def sauter_diameter(radius):
+    """d32 = sum d^3 / sum d^2 [m]: the diameter with the sample's specific surface (Kozeny-Carman's d)."""
+    d = 2.0 * np.asarray(radius, dtype=float)
+    return float(np.sum(d ** 3) / np.sum(d ** 2))
+
+
+def kozeny_carman_conductivity(n, d, nu, g=9.81, constant=180.0):
+    """Hydraulic conductivity K = q / i [m/s] of Kozeny-Carman, k = d^2 n^3 / (C (1 - n)^2), K = k g / nu,
+    with C = 180 (Carman 1937; d the Sauter diameter)."""
+    return g / nu * d * d * n ** 3 / (constant * (1.0 - n) ** 2)
+
+
+def ergun_conductivity(n, d, nu, g=9.81):
+    """The same from the viscous term of Ergun's equation (150 instead of 180; its inertial term is
+    negligible at the column's Re < 0.1)."""
+    return kozeny_carman_conductivity(n, d, nu, g, constant=150.0)
+
+
+def darcy_conductivity(gradients, discharges):
+    """Least-squares slope through the origin of discharge velocity q [m/s] against hydraulic
+    gradient i [-] (Darcy: q = K i), and the largest relative deviation of a point from the line.
+    Needs at least one point with i > 0."""
+    i = np.asarray(gradients, dtype=float)
+    q = np.asarray(discharges, dtype=float)
+    keep = i > 0
+    if not np.any(keep):
+        raise ValueError("darcy_conductivity: need a stage with i > 0")
+    i, q = i[keep], q[keep]
+    k = float(np.sum(i * q) / np.sum(i * i))
+    dev = float(np.max(np.abs(q - k * i) / (k * i))) if k > 0 else float("inf")
+    return k, dev
+
+
+@dataclass
+class LayerPlan:
+    """Slabs of the analysis: ``layers`` slabs of ``thickness`` [m] above a boundary layer of
+    ``boundary`` [m] (the floor's, left out), each at least ``rev_dmax`` d_max thick."""
+    layers: int
+    thickness: float
+    boundary: float
+    d_max: float
+    rev_dmax: float
+    requested: int
+
+    @property
+    def reduced(self):
+        return self.layers < self.requested
+
+    def note(self):
+        s = ("%d layers of %.3g mm (>= %.3g d_max = %.3g mm) above a %.3g mm boundary layer on the floor (left out)"
+             % (self.layers, self.thickness * 1e3, self.rev_dmax, self.rev_dmax * self.d_max * 1e3,
+                self.boundary * 1e3))
+        if self.reduced:
+            s += "; %d were asked for, but the bed holds only %d at that thickness" % (self.requested, self.layers)
+        return s
+
+    def to_json(self):
+        return asdict(self)
+
+
+def layer_plan(height, d_max, requested, boundary_dmax=1.0, rev_dmax=2.0):
+    """The largest number of equal slabs (at most ``requested``) that are each >= rev_dmax x d_max thick
+    in a bed of ``height`` [m] above a boundary layer of boundary_dmax x d_max on the floor. Raises
+    ValueError when not even one slab fits."""
+    boundary = boundary_dmax * d_max
+    room = height - boundary
+    fit = int(math.floor(room / (rev_dmax * d_max) * (1 + 1e-12))) if room > 0 else 0
+    if fit < 1:
+        raise ValueError("the bed (%.3g mm) is too short for one layer of %.3g d_max (%.3g mm) above its %.3g mm "
+                         "boundary layer: more grains, or a lower boundary_dmax / rev_dmax"
+                         % (height * 1e3, rev_dmax, rev_dmax * d_max * 1e3, boundary * 1e3))
+    n = min(int(requested), fit)
+    return LayerPlan(layers=n, thickness=room / n, boundary=boundary, d_max=d_max, rev_dmax=rev_dmax,
+                     requested=int(requested))

@@ -1,0 +1,287 @@
+# SPDX-License-Identifier: MIT
+"""The fluidisation column's run, without YADE: parameter checks, geometry of the column and its
+lattice, the cost estimate, and ``ColumnState``, the one object that holds a run (parameters, geometry,
+the settled bed, the stage rows, the snapshots) and reads and writes its checkpoint metadata.
+
+``scripts/fluidisation_column.py`` owns the YADE scene; it builds the state with
+``ColumnState.fresh(params, out)`` or ``ColumnState.resume(out)``.
+"""
+import json
+import math
+import numbers
+import os
+from dataclasses import asdict, dataclass, field, fields
+
+from . import _fluidise
+from .bed import LayerPlan
+from .dem_step import pwave_time_step
+from .psd import PsdError, SieveCurve
+
+PAPER_VALUES = dict(i_cr=1.050, i_cr_experiment=1.180, Z_rest_top=4.811, Z_rest_bottom=5.405, Z_onset=4.6,
+                    Z50_onset=4, Ms_onset=0.75, B_R_onset_top=5.0, B_R_onset_bottom=17.0,
+                    sliding_below_i1=0.10, sliding_at_1_251=0.17, R_onset=1.0, S2=2.72e-5)
+
+
+class ColumnError(RuntimeError):
+    """A run that cannot start or go on; the message says what and where."""
+
+
+# ---- parameter checks -------------------------------------------------------------------------
+def _num(lo=None, hi=None, lo_open=True, hi_open=True, integer=False):
+    def check(v):
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+            return "a finite number"
+        if integer and v != int(v):
+            return "an integer"
+        if lo is not None and (v <= lo if lo_open else v < lo):
+            return "%s %g" % (">" if lo_open else ">=", lo)
+        if hi is not None and (v >= hi if hi_open else v > hi):
+            return "%s %g" % ("<" if hi_open else "<=", hi)
+        return None
+    return check
+
+
+def _word(*choices):
+    return lambda v: None if v in choices else "one of %s" % ", ".join(choices)
+
+
+def _stages(v):
+    if not isinstance(v, (list, tuple)) or not v:
+        return "a non-empty list of fractions of i_cr"
+    if any(_num(0)(x) for x in v):
+        return "a list of positive numbers"
+    if any(b <= a for a, b in zip(v, v[1:])):
+        return "increasing"
+    return None
+
+
+RULES = dict(
+    n_grains=_num(0, integer=True), lateral_dmax=_num(0), rho_s=_num(0), young=_num(0),
+    poisson=_num(-1, 0.5), mu=_num(0, lo_open=False), mu_wall=_num(0, lo_open=False),
+    deposition_mu=_num(0, lo_open=False), restitution=_num(0, 1, hi_open=False),
+    damping=_num(0, 1, lo_open=False), damping_wet=_num(0, 1, lo_open=False),
+    dem_step=_word("stiffness", "pwave"), dem_dt_safety=_num(0, 1, hi_open=False),
+    seed=_num(integer=True), rho_f=_num(0), nu_f=_num(0), tau=_num(0.5),
+    collision=_word("bgk", "trt"), solid_operator=_word("nt", "solid-eq", "superposition"),
+    cells_dmin=_num(0), sub_samples=_num(1, 64, lo_open=False, hi_open=False, integer=True),
+    plenum_dmax=_num(0, lo_open=False), headroom=_num(0), g=_num(0),
+    dry_tol=_num(0), dry_window=_num(2, lo_open=False, integer=True), dry_check_steps=_num(1, lo_open=False, integer=True),
+    dry_max_time=_num(0), stages=_stages, chunk_lbm=_num(1, lo_open=False, integer=True),
+    ramp_lbm=_num(0, lo_open=False, integer=True), steady_window=_num(2, lo_open=False, integer=True),
+    steady_tol=_num(0), q_floor=_num(0), v_floor=_num(0), stage_min_time=_num(0, lo_open=False),
+    stage_max_time=_num(0), layers=_num(1, lo_open=False, integer=True), boundary_dmax=_num(0, lo_open=False),
+    rev_dmax=_num(0),
+)
+
+
+def check_params(p, defaults):
+    """Raises ColumnError naming the first parameter whose value is not allowed (type, range, choice)
+    or which is not one of ``defaults``' keys; checks the sieve curve and the stage times."""
+    for key in p:
+        if key not in defaults and key not in ("preset", "packing"):
+            raise ColumnError("unknown parameter %r (parameters: %s)" % (key, ", ".join(sorted(defaults))))
+    for key, rule in RULES.items():
+        if key in p:
+            why = rule(p[key])
+            if why:
+                raise ColumnError("parameter %s = %r must be %s" % (key, p[key], why))
+    try:
+        SieveCurve([d * 1e-3 for d, _ in p["psd_mm"]], [q for _, q in p["psd_mm"]], where="parameter psd_mm")
+    except (TypeError, ValueError) as e:
+        raise ColumnError(str(e) if isinstance(e, PsdError) else "parameter psd_mm must be (size mm, percent) pairs")
+    if p["stage_max_time"] < p["stage_min_time"]:
+        raise ColumnError("parameter stage_max_time = %g s is below stage_min_time = %g s"
+                          % (p["stage_max_time"], p["stage_min_time"]))
+
+
+def sieve_curve(p):
+    return SieveCurve([d * 1e-3 for d, _ in p["psd_mm"]], [q for _, q in p["psd_mm"]], where="psd_mm")
+
+
+# ---- geometry ---------------------------------------------------------------------------------
+@dataclass
+class Geometry:
+    """The column [m]: a square box of side L = lateral_dmax x d_max = n_lat dx on the floor z = 0, the lattice from z_lo (the
+    plenum below the floor) to z_hi, the top sieve at z_sieve (two cells below z_hi)."""
+    dx: float
+    n_lat: int
+    L: float
+    z_lo: float
+    z_hi: float
+    z_sieve: float
+    cells: int
+    h_bed_est: float
+
+    @classmethod
+    def of(cls, p, n_grains=None):
+        curve = sieve_curve(p)
+        L = p["lateral_dmax"] * curve.d_max                  # the box does not depend on the lattice
+        n_lat = int(math.ceil(L * p["cells_dmin"] / curve.d_min * (1 - 1e-12)))
+        dx = L / n_lat                                       # >= cells_dmin cells across d_min
+        h_bed = (n_grains or p["n_grains"]) * curve.mean_volume() / (0.60 * L * L)  # porosity ~0.40
+        n_pl = int(math.ceil(p["plenum_dmax"] * curve.d_max / dx))
+        g = cls(dx=dx, n_lat=n_lat, L=L, z_lo=-n_pl * dx, z_hi=0.0, z_sieve=0.0, cells=0, h_bed_est=h_bed)
+        g.set_bed_height(h_bed, p["headroom"])
+        return g
+
+    def set_bed_height(self, h_bed, headroom):
+        """Top sieve at (1 + headroom) x the bed height (estimated, then the settled one), lattice 2 cells above."""
+        n_top = int(math.ceil(h_bed * (1 + headroom) / self.dx)) + 2
+        self.z_hi = n_top * self.dx
+        self.z_sieve = (n_top - 2) * self.dx
+        self.cells = self.n_lat ** 2 * (int(round(-self.z_lo / self.dx)) + n_top)
+
+
+def lbm_time_step(p, dx):
+    """dt_LBM [s] of the parameters (lbm::Units::dtFromTau)."""
+    return _fluidise.lbm_time_step(p["tau"], p["nu_f"], dx)
+
+
+def estimate(p, geo):
+    """Memory and run-time estimate printed before starting (rates measured on the 2-core VM; the DEM
+    step is taken as the P-wave bound, an upper bound of the cost: the stiffness step is longer)."""
+    curve = sieve_curve(p)
+    dt_lbm = lbm_time_step(p, geo.dx)
+    dt_dem = p["dem_dt_safety"] * pwave_time_step(curve.d_min, p["rho_s"], p["young"])
+    cells = geo.cells
+    mem = cells * (2 * 19 * 8 + 2 * (4 + 8) + 8 + 1) + p["n_grains"] * 3000
+    n_sub = _fluidise.substeps(dt_lbm, min(dt_dem, dt_lbm))
+    lbm_steps = (len(p["stages"]) + 1) * p["stage_max_time"] / dt_lbm
+    t_lbm = lbm_steps * cells / 9e6                      # ~9 MLUPS for a packed bed, 2 threads
+    t_dem = lbm_steps * n_sub * p["n_grains"] / 1.2e6    # ~1.2e6 grain-steps/s (YADE, 1 thread)
+    t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dem * p["n_grains"] / 1.2e6  # dry equilibria end at ~1/4 of the cap
+    return dict(memory_GB=mem / 1e9, lattice="%dx%dx%d" % (geo.n_lat, geo.n_lat, cells // geo.n_lat ** 2),
+                dt_lbm=dt_lbm, n_sub=n_sub, lbm_steps_max=int(lbm_steps), hours_max=(t_lbm + t_dem + t_dry) / 3600)
+
+
+# ---- the run's state --------------------------------------------------------------------------
+@dataclass
+class StageRow:
+    """One coupled stage: target gradient, its end state and the wall-time split [s]."""
+    stage: str
+    i_o_target: float
+    gradient: float          # G = rho_f g i_o [Pa/m]
+    time: float              # simulated time at the stage end [s]
+    stage_time: float        # simulated duration [s]
+    lbm_steps: int
+    q: float                 # discharge velocity [m/s]
+    v_mean: float            # mean grain speed [m/s]
+    bed_top: float           # [m]
+    steady: bool
+    mach_max: float
+    dt_dem: float            # DEM step during the stage [s]
+    n_sub: int
+    overlap_max_d: float     # largest overlap / d of the two grains, at the stage end
+    overlap_mean_d: float
+    wall: float
+    wall_lbm: float
+    wall_mapping: float
+    wall_python: float
+    wall_dem_other: float
+    cpu: float = 0.0         # process CPU time over the stage [s] (all threads)
+
+
+STAGE_KEYS = [f.name for f in fields(StageRow)]
+
+
+@dataclass
+class Bed:
+    """The settled, saturated bed (hydrostatic state) and its analysis layers."""
+    height: float            # H0 = bed top - floor [m]
+    porosity: float          # 1 - V_s / (L^2 H0)
+    Gs: float
+    i_cr_terzaghi: float
+    d32: float               # Sauter diameter [m]
+    plan: LayerPlan
+
+
+@dataclass
+class ColumnState:
+    params: dict
+    out: str
+    geometry: Geometry
+    ids: list = field(default_factory=list)
+    dt_dem: float = 0.0
+    dry: list = field(default_factory=list)        # dry equilibria (stage, reached, time, ...)
+    bed: Bed = None
+    rows: list = field(default_factory=list)       # StageRow, hydrostatic first
+    snapshots: list = field(default_factory=list)
+    completed: int = -1                            # stages done: 0 = hydrostatic, k = stage k
+    wall_dry: float = 0.0                          # wall time of the dry equilibria [s]
+    cpu_dry: float = 0.0
+
+    @classmethod
+    def fresh(cls, params, out):
+        return cls(params=params, out=out, geometry=Geometry.of(params))
+
+    @classmethod
+    def resume(cls, out):
+        path = os.path.join(out, "checkpoint", "meta.json")
+        if not os.path.exists(path):
+            raise ColumnError("--resume %s: no completed checkpoint (%s is missing)" % (out, path))
+        try:
+            with open(path) as f:
+                j = json.load(f)
+            bed = dict(j["bed"])
+            bed["plan"] = LayerPlan(**bed["plan"])
+            return cls(params=j["params"], out=out, geometry=Geometry(**j["geometry"]), ids=j["ids"],
+                       dt_dem=j["dt_dem"], dry=j["dry"], bed=Bed(**bed), rows=[StageRow(**r) for r in j["rows"]],
+                       snapshots=j["snapshots"], completed=j["completed"], wall_dry=j.get("wall_dry", 0.0),
+                       cpu_dry=j.get("cpu_dry", 0.0))
+        except (ValueError, KeyError, TypeError) as e:
+            raise ColumnError("--resume %s: %s is not a checkpoint of this version (%s)" % (out, path, e))
+
+    @property
+    def curve(self):
+        return sieve_curve(self.params)
+
+    @property
+    def dt_lbm(self):
+        return lbm_time_step(self.params, self.geometry.dx)
+
+    def stage_fractions(self):
+        return self.params["stages"]
+
+    def i_o(self, k):
+        """Overall gradient of stage k (1-based)."""
+        return self.params["stages"][k - 1] * self.bed.i_cr_terzaghi
+
+    def to_json(self):
+        """The metadata (checkpoint/meta.json; the column report reads it)."""
+        bed = asdict(self.bed) if self.bed else None
+        return dict(params=self.params, paper=PAPER_VALUES, geometry=asdict(self.geometry), ids=self.ids,
+                    dt_dem=self.dt_dem, dry=self.dry, bed=bed, rows=[asdict(r) for r in self.rows],
+                    snapshots=self.snapshots, completed=self.completed, wall_dry=self.wall_dry,
+                    cpu_dry=self.cpu_dry,
+                    # flat copies for readers of the first layout (column_report, tests)
+                    porosity=bed and bed["porosity"], bed_height=bed and bed["height"], Gs=bed and bed["Gs"],
+                    i_cr_terzaghi=bed and bed["i_cr_terzaghi"])
+
+    def save_checkpoint(self, save_scene, fluid_state):
+        """checkpoint/: the scene (``save_scene(path)``, e.g. YADE's O.save), the fluid populations
+        (``fluid_state``, an array) and meta.json, each written to a temporary name and renamed; meta.json
+        last, so it marks a complete checkpoint."""
+        import numpy as np
+        ck = os.path.join(self.out, "checkpoint")
+        os.makedirs(ck, exist_ok=True)
+        save_scene(os.path.join(ck, "scene.tmp.bin.gz"))
+        os.replace(os.path.join(ck, "scene.tmp.bin.gz"), os.path.join(ck, "scene.bin.gz"))
+        with open(os.path.join(ck, "fluid.tmp.npy"), "wb") as f:
+            np.save(f, np.asarray(fluid_state))
+        os.replace(os.path.join(ck, "fluid.tmp.npy"), os.path.join(ck, "fluid.npy"))
+        write_json(os.path.join(ck, "meta.json"), self.to_json())
+
+    def write_stage_log(self):
+        import csv
+        path = os.path.join(self.out, "stages.csv")
+        with open(path + ".tmp", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=STAGE_KEYS)
+            w.writeheader()
+            w.writerows(asdict(r) for r in self.rows)
+        os.replace(path + ".tmp", path)
+
+
+def write_json(path, obj):
+    with open(path + ".tmp", "w") as f:
+        json.dump(obj, f, indent=1, default=float)
+    os.replace(path + ".tmp", path)

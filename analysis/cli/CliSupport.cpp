@@ -51,6 +51,31 @@ std::vector<double> parseNumbers(const std::string& name, const std::string& tex
     return v;
 }
 
+void addLayerOptions(boost::program_options::options_description& desc) {
+    namespace po = boost::program_options;
+    desc.add_options()
+        ("layers", po::value<int>()->default_value(10), "number of slabs n_L")
+        ("axis", po::value<std::string>()->default_value("z"), "layering axis: x, y or z (gravity along it)")
+        ("z-range", po::value<std::string>(), "A B: bed floor and top [m] (default box floor and max(z + r))")
+        ("exclude-bottom", po::value<double>()->default_value(0.0), "height [m] of an excluded bottom boundary slab");
+}
+
+analysis::LayerBinning::Params layerParams(const boost::program_options::variables_map& vm) {
+    analysis::LayerBinning::Params p;
+    p.layers = vm["layers"].as<int>();
+    const std::string axis = vm["axis"].as<std::string>();
+    if (axis != "x" && axis != "y" && axis != "z") throw UsageError("--axis: '" + axis + "' is not x, y or z");
+    p.axis = axis[0] - 'x';
+    if (vm.count("z-range")) {
+        const auto v = parseNumbers("--z-range", vm["z-range"].as<std::string>(), 2);
+        if (!(v[1] > v[0])) throw UsageError("--z-range: top must be above the floor");
+        p.floor = v[0];
+        p.top = v[1];
+    }
+    p.excludeBottom = vm["exclude-bottom"].as<double>();
+    return p;
+}
+
 void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
     StagedFiles out;
     out.stage(path, write);

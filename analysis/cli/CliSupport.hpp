@@ -12,6 +12,8 @@
 
 #include <boost/program_options.hpp>
 
+#include "LayerBinning.hpp"
+
 namespace cli {
 
 inline constexpr int kExitOk = 0;
@@ -42,6 +44,12 @@ bool parseCommandLine(const std::vector<std::string>& args, const boost::program
 
 //! Parses exactly \p n whitespace-separated finite numbers of option \p name. Throws UsageError.
 std::vector<double> parseNumbers(const std::string& name, const std::string& text, std::size_t n);
+
+//! Adds the layer options shared by `analyse` and `export` to \p desc: --layers, --axis, --z-range
+//! (two values: fold them with foldMultiValues), --exclude-bottom.
+void addLayerOptions(boost::program_options::options_description& desc);
+//! The slab parameters from those options. Throws UsageError naming the option.
+analysis::LayerBinning::Params layerParams(const boost::program_options::variables_map& vm);
 
 //! Writes \p path atomically: \p write fills a temporary file in the same folder, which is then
 //! renamed over \p path; on any failure the temporary is removed and \p path is untouched.

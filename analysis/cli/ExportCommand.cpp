@@ -17,7 +17,7 @@ namespace cli {
 
 namespace {
 
-// The layer options are those of `fluidise analyse` (same names, defaults and meaning).
+// The layer options are those of `fluidise analyse` (CliSupport: same names, defaults and meaning).
 po::options_description exportOptions() {
     po::options_description d(
         "usage: fluidise export SNAPSHOT... -o DIR [options]\n"
@@ -29,12 +29,9 @@ po::options_description exportOptions() {
         "Layers and metrics follow `fluidise analyse` (analysis/README.md).\noptions");
     d.add_options()("help,h", "this help")
         ("output,o", po::value<std::string>(), "output folder (created if missing)")
-        ("reference", po::value<std::string>(), "reference snapshot: its slab bounds are reused and broken_contacts is counted against it")
-        ("layers", po::value<int>()->default_value(10), "number of slabs n_L")
-        ("axis", po::value<std::string>()->default_value("z"), "layering axis: x, y or z (gravity along it)")
-        ("z-range", po::value<std::string>(), "A B: bed floor and top [m] (default box floor and max(z + r))")
-        ("exclude-bottom", po::value<double>()->default_value(0.0), "height [m] of an excluded bottom boundary slab")
-        ("slide-tol", po::value<double>()->default_value(1e-3), "a contact slides when Si >= 1 - tol");
+        ("reference", po::value<std::string>(), "reference snapshot: its slab bounds are reused and broken_contacts is counted against it");
+    addLayerOptions(d);
+    d.add_options()("slide-tol", po::value<double>()->default_value(1e-3), "a contact slides when Si >= 1 - tol");
     return d;
 }
 
@@ -48,17 +45,7 @@ snapshot::Snapshot load(const std::string& path) {
 
 analysis::SnapshotViews::Params paramsFrom(const po::variables_map& vm) {
     analysis::SnapshotViews::Params p;
-    p.layers.layers = vm["layers"].as<int>();
-    const std::string axis = vm["axis"].as<std::string>();
-    if (axis != "x" && axis != "y" && axis != "z") throw UsageError("--axis: '" + axis + "' is not x, y or z");
-    p.layers.axis = axis[0] - 'x';
-    if (vm.count("z-range")) {
-        const auto v = parseNumbers("--z-range", vm["z-range"].as<std::string>(), 2);
-        if (!(v[1] > v[0])) throw UsageError("--z-range: top must be above the floor");
-        p.layers.floor = v[0];
-        p.layers.top = v[1];
-    }
-    p.layers.excludeBottom = vm["exclude-bottom"].as<double>();
+    p.layers = layerParams(vm);
     p.slideTolerance = vm["slide-tol"].as<double>();
     return p;
 }

@@ -56,8 +56,8 @@ void checkStorage(hid_t d, const std::string& file, const std::string& obj, hsiz
                             " (corrupted file?)");
 }
 
-// Opens dataset NAME and checks its type class, rank and column count; returns the row count.
-Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, std::size_t& rows) {
+// Opens dataset NAME, checks its type class (integers of at most 64 bits) and returns its shape in \p dims.
+Handle openTyped(const Reader& r, const char* name, H5T_class_t cls, std::vector<hsize_t>& dims) {
     const std::string obj = r.object(name);
     if (!r.hasLink(name)) fail(r.file, obj, "missing dataset");
     Handle d(H5Dopen2(r.loc, name, H5P_DEFAULT), H5Dclose);
@@ -70,7 +70,15 @@ Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, s
     if (cls == H5T_INTEGER && H5Tget_size(t.get()) > 8) fail(r.file, obj, "wrong type: integer wider than 64 bits");
     Handle s(H5Dget_space(d.get()), H5Sclose);
     if (!s.valid()) fail(r.file, obj, "unreadable dataspace");
-    const std::vector<hsize_t> dims = shapeOf(s.get(), r.file, obj);
+    dims = shapeOf(s.get(), r.file, obj);
+    return d;
+}
+
+// Opens dataset NAME and checks its type class, rank and column count; returns the row count.
+Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, std::size_t& rows) {
+    const std::string obj = r.object(name);
+    std::vector<hsize_t> dims;
+    Handle d = openTyped(r, name, cls, dims);
     const std::string expected = cols == 0 ? "(N)" : "(N," + std::to_string(cols) + ")";
     const bool ok = cols == 0 ? dims.size() == 1 : dims.size() == 2 && dims[1] == static_cast<hsize_t>(cols);
     if (!ok) fail(r.file, obj, "wrong shape: expected " + expected + ", found " + shapeText(dims));
@@ -84,16 +92,8 @@ Handle openArray(const Reader& r, const char* name, H5T_class_t cls, int cols, s
 // Opens float dataset NAME and checks that its shape is exactly \p expected.
 Handle openFloatShape(const Reader& r, const char* name, const std::vector<hsize_t>& expected) {
     const std::string obj = r.object(name);
-    if (!r.hasLink(name)) fail(r.file, obj, "missing dataset");
-    Handle d(H5Dopen2(r.loc, name, H5P_DEFAULT), H5Dclose);
-    if (!d.valid()) fail(r.file, obj, "cannot open as a dataset");
-    Handle t(H5Dget_type(d.get()), H5Tclose);
-    if (!t.valid()) fail(r.file, obj, "unreadable datatype");
-    const H5T_class_t got = H5Tget_class(t.get());
-    if (got != H5T_FLOAT) fail(r.file, obj, std::string("wrong type: expected float, found ") + className(got));
-    Handle s(H5Dget_space(d.get()), H5Sclose);
-    if (!s.valid()) fail(r.file, obj, "unreadable dataspace");
-    const std::vector<hsize_t> dims = shapeOf(s.get(), r.file, obj);
+    std::vector<hsize_t> dims;
+    Handle d = openTyped(r, name, H5T_FLOAT, dims);
     if (dims != expected)
         fail(r.file, obj, "wrong shape: expected " + shapeText(expected) + ", found " + shapeText(dims));
     hsize_t count = 1;

@@ -125,6 +125,12 @@ TEST_F(ExportCli, UsageErrorsExitWith2) {
     r = fluidise("export a.h5 --layers 0 -o out");
     EXPECT_EQ(r.code, 2);
     EXPECT_THAT(r.err, HasSubstr("layers"));
+    r = fluidise("export a.h5 --axis w -o out");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.err, HasSubstr("--axis: 'w'"));
+    r = fluidise("export a.h5 --z-range 1 0 -o out");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_THAT(r.err, HasSubstr("--z-range"));
     fs::create_directories(path("sub"));
     fs::copy_file(path("a.h5"), path("sub/a.h5"));
     r = fluidise("export a.h5 sub/a.h5 -o out");

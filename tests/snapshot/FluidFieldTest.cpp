@@ -209,17 +209,8 @@ TEST_F(BrokenField, FieldIsADataset) {
 // compressed chunks must be refused with an error naming the file.
 TEST_F(BrokenField, TruncatedCopiesThrow) {
     const auto size = std::filesystem::file_size(path_);
-    for (std::uintmax_t n : {size / 3, size / 2, size - 200, size - 1}) {
-        const std::string cut = file("cut-" + std::to_string(n) + ".h5");
-        std::filesystem::copy_file(path_, cut);
-        std::filesystem::resize_file(cut, n);
-        try {
-            snapshot::readSnapshot(cut);
-            ADD_FAILURE() << "no error for a copy truncated to " << n << " of " << size << " bytes";
-        } catch (const SnapshotError& e) {
-            EXPECT_THAT(e.what(), HasSubstr(cut));
-        }
-    }
+    testutil::expectTruncatedCopiesRefused(path_, {size / 3, size / 2, size - 200, size - 1},
+                                           [&](std::uintmax_t n) { return file("cut-" + std::to_string(n) + ".h5"); });
 }
 
 } // namespace

@@ -8,8 +8,11 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "snapshot/SnapshotIO.hpp"
 
 namespace testutil {
 
@@ -41,28 +44,11 @@ public:
 
     //! Reads a whole double dataset, lets \p edit change it, writes it back.
     template <class F>
-    void editDoubles(const char* path, F edit) {
-        const hid_t d = H5Dopen2(f_, path, H5P_DEFAULT);
-        const hid_t s = H5Dget_space(d);
-        std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-        EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
-        edit(v);
-        EXPECT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
-        H5Sclose(s);
-        H5Dclose(d);
-    }
-
+    void editDoubles(const char* path, F edit) { editAs<double>(path, H5T_NATIVE_DOUBLE, edit); }
     template <class F>
-    void editInt64s(const char* path, F edit) {
-        const hid_t d = H5Dopen2(f_, path, H5P_DEFAULT);
-        const hid_t s = H5Dget_space(d);
-        std::vector<std::int64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-        EXPECT_GE(H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
-        edit(v);
-        EXPECT_GE(H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
-        H5Sclose(s);
-        H5Dclose(d);
-    }
+    void editInt64s(const char* path, F edit) { editAs<std::int64_t>(path, H5T_NATIVE_INT64, edit); }
+    template <class F>
+    void editFloats(const char* path, F edit) { editAs<float>(path, H5T_NATIVE_FLOAT, edit); }
 
     //! Replaces attribute NAME of object OBJ by an int attribute of COUNT values (0 = scalar).
     void intAttr(const char* obj, const char* name, std::vector<int> values, bool scalar) {
@@ -93,23 +79,40 @@ public:
 
     void removeAttr(const char* obj, const char* name) { EXPECT_GE(H5Adelete_by_name(f_, obj, name, H5P_DEFAULT), 0); }
 
-    //! Reads a whole float dataset (as float), lets \p edit change it, writes it back.
-    template <class F>
-    void editFloats(const char* path, F edit) {
+
+private:
+    //! Reads dataset \p path as \p type (values T), lets \p edit change them, writes them back.
+    template <class T, class F>
+    void editAs(const char* path, hid_t type, F edit) {
         const hid_t d = H5Dopen2(f_, path, H5P_DEFAULT);
         const hid_t s = H5Dget_space(d);
-        std::vector<float> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
-        EXPECT_GE(H5Dread(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+        std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
+        EXPECT_GE(H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
         edit(v);
-        EXPECT_GE(H5Dwrite(d, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+        EXPECT_GE(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
         H5Sclose(s);
         H5Dclose(d);
     }
 
-    hid_t id() const { return f_; } //!< the open file
-
-private:
     hid_t f_;
 };
+
+//! Copies \p path truncated to each of \p lengths bytes (to \p copyOf(n)) and expects readSnapshot
+//! to throw SnapshotError naming the copy (the reader contract: never crash on a malformed file).
+template <class Name>
+void expectTruncatedCopiesRefused(const std::string& path, const std::vector<std::uintmax_t>& lengths, Name copyOf) {
+    const auto size = std::filesystem::file_size(path);
+    for (const std::uintmax_t n : lengths) {
+        const std::string cut = copyOf(n);
+        std::filesystem::copy_file(path, cut);
+        std::filesystem::resize_file(cut, n);
+        try {
+            snapshot::readSnapshot(cut);
+            ADD_FAILURE() << "no error for a copy truncated to " << n << " of " << size << " bytes";
+        } catch (const snapshot::SnapshotError& e) {
+            EXPECT_NE(std::string(e.what()).find(cut), std::string::npos) << e.what();
+        }
+    }
+}
 
 } // namespace testutil

@@ -204,17 +204,7 @@ TEST_F(BrokenSnapshot, TruncatedCopiesThrowAndNeverCrash) {
     const auto size = std::filesystem::file_size(path_);
     std::vector<std::uintmax_t> lengths = {0, 4, 8, 100, 500, 1000, size / 4, size / 2, size - 100, size - 8, size - 1};
     for (std::uintmax_t n = 1024; n < size; n += 1024) lengths.push_back(n);
-    for (std::uintmax_t n : lengths) {
-        const std::string cut = file("cut-" + std::to_string(n) + ".h5");
-        std::filesystem::copy_file(path_, cut);
-        std::filesystem::resize_file(cut, n);
-        try {
-            snapshot::readSnapshot(cut);
-            ADD_FAILURE() << "no error for a copy truncated to " << n << " of " << size << " bytes";
-        } catch (const SnapshotError& e) {
-            EXPECT_THAT(e.what(), HasSubstr(cut));
-        }
-    }
+    testutil::expectTruncatedCopiesRefused(path_, lengths, [&](std::uintmax_t n) { return file("cut-" + std::to_string(n) + ".h5"); });
 }
 
 } // namespace

@@ -139,14 +139,7 @@ protected:
         snapshot::writeSnapshot(path_, withField(makeField()));
     }
     void expectError(const std::string& object, const std::string& what) {
-        try {
-            snapshot::readSnapshot(path_);
-            ADD_FAILURE() << "no error; expected " << object << ": " << what;
-        } catch (const SnapshotError& e) {
-            EXPECT_THAT(e.what(), HasSubstr(path_));
-            EXPECT_THAT(e.what(), HasSubstr(object));
-            EXPECT_THAT(e.what(), HasSubstr(what));
-        }
+        testutil::expectReadError(path_, object, what);
     }
     std::string path_;
 };

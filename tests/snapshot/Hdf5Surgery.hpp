@@ -97,6 +97,19 @@ private:
     hid_t f_;
 };
 
+//! readSnapshot(\p path) must throw SnapshotError whose message names the file, \p object and \p what.
+inline void expectReadError(const std::string& path, const std::string& object, const std::string& what) {
+    try {
+        snapshot::readSnapshot(path);
+        ADD_FAILURE() << "no error; expected " << object << ": " << what;
+    } catch (const snapshot::SnapshotError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find(path), std::string::npos) << m;
+        EXPECT_NE(m.find(object), std::string::npos) << m << "\n  (expected the object " << object << ")";
+        EXPECT_NE(m.find(what), std::string::npos) << m << "\n  (expected " << what << ")";
+    }
+}
+
 //! Copies \p path truncated to each of \p lengths bytes (to \p copyOf(n)) and expects readSnapshot
 //! to throw SnapshotError naming the copy (the reader contract: never crash on a malformed file).
 template <class Name>

@@ -28,14 +28,7 @@ protected:
     }
     //! readSnapshot must throw SnapshotError naming the file, \p object and \p what.
     void expectError(const std::string& object, const std::string& what) {
-        try {
-            snapshot::readSnapshot(path_);
-            ADD_FAILURE() << "no error; expected " << object << ": " << what;
-        } catch (const SnapshotError& e) {
-            EXPECT_THAT(e.what(), HasSubstr(path_));
-            EXPECT_THAT(e.what(), HasSubstr(object));
-            EXPECT_THAT(e.what(), HasSubstr(what));
-        }
+        testutil::expectReadError(path_, object, what);
     }
     static constexpr hsize_t kN = 6; // particles; contacts: kN - 1 pairs + 2 wall contacts
     static constexpr hsize_t kM = kN + 1;

@@ -101,6 +101,7 @@ def check_particles(path, s):
     g = read(vtk.vtkXMLUnstructuredGridReader, path)
     n = len(s["id"])
     assert g.GetNumberOfPoints() == n and g.GetNumberOfCells() == n, (g.GetNumberOfPoints(), n)
+    assert {g.GetCellType(i) for i in range(n)} == {vtk.VTK_VERTEX}
     pd = arrays_of(g.GetPointData())
     # copied values: exact
     assert np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), s["position"])
@@ -125,6 +126,7 @@ def check_contacts(path, s):
     g = read(vtk.vtkXMLUnstructuredGridReader, path)
     m = len(s["id1"])
     assert g.GetNumberOfCells() == m and g.GetNumberOfPoints() == 2 * m, (g.GetNumberOfCells(), m)
+    assert {g.GetCellType(i) for i in range(m)} == {vtk.VTK_LINE}
     cd = arrays_of(g.GetCellData())
     assert np.array_equal(cd["id1"], s["id1"]) and np.array_equal(cd["id2"], s["id2"])
     # f_n = -F_n . n: one dot product of the stored doubles; tolerance 1e-15 relative (unit normals)

@@ -210,7 +210,15 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("weighting", &CouplerParams::weighting)
         .def_readwrite("solid_operator", &CouplerParams::solidOperator)
         .def_property(
-            "boundary", [](const CouplerParams&) { return py::none(); },
+            "boundary",
+            [](const CouplerParams& p) {
+                std::array<std::string, 3> b;
+                for (int a = 0; a < 3; ++a)
+                    b[a] = p.boundary[a] == AxisBoundary::Walls      ? "walls"
+                           : p.boundary[a] == AxisBoundary::Periodic ? "periodic"
+                                                                     : "pressure";
+                return b;
+            },
             [](CouplerParams& p, const std::array<std::string, 3>& b) {
                 for (int a = 0; a < 3; ++a) p.boundary[a] = axisBoundaryFromString(b[a]);
             })

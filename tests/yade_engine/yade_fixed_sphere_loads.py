@@ -12,6 +12,7 @@
    once per step, not accumulated). Tolerance 1e-9 relative: NewtonIntegrator's leap-frog update
    v += F/m dt is exact for piecewise-constant loads, so only round-off remains.
 """
+import os
 import sys
 
 import numpy as np
@@ -86,6 +87,25 @@ p_expected = sum(loads[:K]) * eng.n_sub * O.dt
 rel = np.linalg.norm(p_yade - p_expected) / np.linalg.norm(p_expected)
 check("load applied once per DEM step", rel <= 1e-9,
       "momentum %s expected %s rel %.2e (%d loads, n_sub %d)" % (p_yade, p_expected, rel, len(loads), eng.n_sub))
+
+# --- 3. fields=True: the lattice's 3D fields reach the snapshot and the ParaView export -----------
+# Reference: the engine's own Coupler.fluid_field() (float32 stored as float32: exact) and its grid.
+import shutil  # noqa: E402
+import tempfile  # noqa: E402
+from fluidise import views  # noqa: E402
+
+out = tempfile.mkdtemp(prefix="fluidise-fields-")
+snap = os.path.join(out, "fields.h5")
+fy.write_snapshot(snap, O, engine=eng, fields=True)
+got = fy._fluidise.read_snapshot(snap)["fluid"]["field"]
+want = eng.coupler.fluid_field()
+check("fields=True stores the lattice fields",
+      tuple(got["size"]) == tuple(eng.coupler.grid_size) and all(
+          np.array_equal(got[k], want[k]) for k in ("velocity", "pressure", "solid_fraction")),
+      "size %s grid %s" % (got["size"], eng.coupler.grid_size))
+res = views.export([snap], os.path.join(out, "vtk"))
+check("export writes the fluid image", res["snapshots"][0]["fluid"] is not None, str(res))
+shutil.rmtree(out)
 
 if failures:
     sys.exit("failed: " + ", ".join(failures))

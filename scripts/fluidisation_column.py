@@ -511,8 +511,8 @@ def dry_state(st, prog):
                                                   dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry))
 
 
-def load_dry_state(st, run_dir):
-    """The dry state another run saved; its dry parameters must equal ours."""
+def read_dry_state(st, run_dir):
+    """The metadata of the dry state another run saved; its dry parameters must equal ours."""
     import json
     ck = os.path.join(run_dir, "checkpoint")
     try:
@@ -525,11 +525,16 @@ def load_dry_state(st, run_dir):
     if diff:
         raise ColumnError("--dry-from %s: its dry state has other %s" % (run_dir, ", ".join(
             "%s (%r, here %r)" % (k, j["params"].get(k), ours.get(k)) for k in diff)))
-    O.load(os.path.join(ck, "dry.bin.gz"))
+    j["scene"] = os.path.join(ck, "dry.bin.gz")
+    return j
+
+
+def load_dry_state(st, dry):
+    O.load(dry["scene"])
     engines(st.params, st.params["damping"])
-    st.ids, st.dry = j["ids"], j["dry"]
-    st.wall_dry, st.cpu_dry = j["wall_dry"], j["cpu_dry"]
-    print("[column] dry state from %s (%d grains)" % (run_dir, len(st.ids)), file=sys.stderr)
+    st.ids, st.dry = dry["ids"], dry["dry"]
+    st.wall_dry, st.cpu_dry = dry["wall_dry"], dry["cpu_dry"]
+    print("[column] dry state from %s (%d grains)" % (dry["scene"], len(st.ids)), file=sys.stderr)
 
 
 def saturate(st, prog):
@@ -595,9 +600,10 @@ def run(a):
         if p["preset"] == "paper" and not a["yes"]:
             print("[column] the paper preset is a long run: add --yes to start it", file=sys.stderr)
             return 3
+        dry = read_dry_state(st, a["dry_from"]) if a["dry_from"] else None
         os.makedirs(os.path.join(st.out, "snapshots"), exist_ok=True)
-        if a["dry_from"]:
-            load_dry_state(st, a["dry_from"])
+        if dry:
+            load_dry_state(st, dry)
         else:
             dry_state(st, prog)
         eng = saturate(st, prog)

@@ -32,3 +32,8 @@ set_tests_properties(column_psd PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPA
 # The column's physics without YADE (fluidise.bed, fluidise.dem_step, fluidise.column): analytical values.
 add_test(NAME column_package COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_column_package.py)
 set_tests_properties(column_package PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+
+# Bad parameters and files: a message naming them, exit status 2, nothing written (real YADE).
+add_test(NAME column_bad_input COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_bad_input.py
+         ${YADE_EXECUTABLE} ${script} ${dir}/bad-input)
+set_tests_properties(column_bad_input PROPERTIES LABELS "column;yade" TIMEOUT 600 ENVIRONMENT "${env}")

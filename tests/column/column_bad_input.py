@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: MIT
+"""Bad parameters of the column script stop it before anything is written: a clear message naming the
+parameter or file (no traceback), exit status 2, and no output folder.
+
+usage: /usr/bin/python3 tests/column/column_bad_input.py YADE SCRIPT SCRATCH_DIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+yade, script, scratch = sys.argv[1:4]
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+failures = []
+cases = [
+    (["--set", "young=-5"], "parameter young = -5 must be > 0"),
+    (["--set", "tau=0.5"], "parameter tau = 0.5 must be > 0.5"),
+    (["--set", "collision=mrt"], "parameter collision = 'mrt' must be one of bgk, trt"),
+    (["--set", "stages=[1.0,0.5]"], "must be increasing"),
+    (["--set", "nonsense=1"], "unknown parameter 'nonsense'"),
+    (["--packing", os.path.join(scratch, "missing.h5")], "--packing %s" % os.path.join(scratch, "missing.h5")),
+    (["--resume", os.path.join(scratch, "nothing")], "no completed checkpoint"),
+    (["--dry-from", os.path.join(scratch, "nothing")], "--dry-from"),
+]
+for k, (args, needle) in enumerate(cases):
+    out = os.path.join(scratch, "run%d" % k)
+    r = subprocess.run([yade, "-n", "-x", script, "--preset", "test", "--out", out] + args, capture_output=True,
+                       text=True, timeout=300)
+    err = r.stdout + r.stderr
+    ok = r.returncode == 2 and needle in err and "Traceback" not in err
+    written = os.path.exists(out)
+    print("%s  %s -> exit %d%s%s" % ("ok  " if ok and not written else "FAIL", " ".join(args), r.returncode,
+                                     "" if needle in err else " (message lacks %r)" % needle,
+                                     " (wrote %s)" % out if written else ""))
+    if not ok or written:
+        failures.append(" ".join(args))
+        print(err[-2000:])
+if failures:
+    sys.exit("bad input not refused cleanly: %s" % "; ".join(failures))
+print("all bad inputs refused with exit 2 and nothing written")

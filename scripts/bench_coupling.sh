@@ -6,7 +6,8 @@
 # stream + force sums) measured in that run, and the split projected to the paper's sub-cycling ratio
 # (E = 70 GPa: n_sub from the same DEM step rule) with the DEM cost per step measured here.
 #
-# usage: scripts/bench_coupling.sh [OUTDIR] [N_GRAINS]   (default results/bench-coupling, 3000)
+# usage: scripts/bench_coupling.sh [OUTDIR] [N_GRAINS] [--set KEY=VALUE ...]   (default results/bench-coupling,
+#        3000; e.g. --set dem_step=pwave for the P-wave DEM step, --set young=3e7)
 #        scripts/bench_coupling.sh --from RUN_DIR         (the hydrostatic stage of an existing column run)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,10 +16,11 @@ if [ "${1:-}" = "--from" ]; then
 else
   out="${1:-$root/results/bench-coupling}"
   n="${2:-3000}"
+  shift $(( $# < 2 ? $# : 2 ))
   rm -rf "$out"
   mkdir -p "$(dirname "$out")"
   yade -j2 -n -x "$root/scripts/fluidisation_column.py" --preset demo --set n_grains="$n" --stop-after 0 \
-    --out "$out" 2> "$out.log" || { tail -20 "$out.log"; exit 1; }
+    --out "$out" "$@" 2> "$out.log" || { tail -20 "$out.log"; exit 1; }
 fi
 /usr/bin/python3 - "$out" <<'PY'
 import csv, json, math, sys
@@ -27,17 +29,19 @@ row = next(csv.DictReader(open(out + "/stages.csv")))
 meta = json.load(open(out + "/checkpoint/meta.json"))
 p = meta["params"]
 steps = int(row["lbm_steps"])
-n_sub = meta["n_sub"]
+n_sub = int(row["n_sub"])
 wall = float(row["wall"])
 part = dict(dem=float(row["wall_dem_other"]), python=float(row["wall_python"]),
             mapping=float(row["wall_mapping"]), lbm=float(row["wall_lbm"]))
-grid = meta["grid"]
-print("coupled bed: %d grains, lattice %s = %d cells, %d LBM steps at rest, n_sub = %d (E = %.3g Pa)"
-      % (len(meta["ids"]), "x".join(map(str, grid)), grid[0] * grid[1] * grid[2], steps, n_sub, p["young"]))
+geo = meta["geometry"]
+print("coupled bed: %d grains, lattice %d x %d x %d = %d cells, %d LBM steps at rest, n_sub = %d (E = %.3g Pa, "
+      "DEM step rule %s)" % (len(meta["ids"]), geo["n_lat"], geo["n_lat"], geo["cells"] // geo["n_lat"] ** 2, geo["cells"],
+                             steps, n_sub, p["young"], p["dem_step"]))
 print("| per LBM step | measured [ms] | share | at the paper's n_sub [ms] | share |")
 print("|---|---|---|---|---|")
-# paper: E = 70 GPa -> DEM step scales as sqrt(E_run / 70e9) (P-wave rule), so n_sub x sqrt(70e9 / E_run)
-n_paper = n_sub * math.sqrt(70e9 / p["young"])
+# paper: E = 70 GPa. P-wave rule: the DEM step scales as sqrt(E_run / 70e9), so n_sub x sqrt(70e9 / E_run);
+# stiffness rule, whose design impact dominates a bed at rest: Hertz stiffness ~ E^(4/5), step ~ E^(-2/5)
+n_paper = n_sub * (70e9 / p["young"]) ** (0.5 if p["dem_step"] == "pwave" else 0.4)
 dem_paper = part["dem"] / n_sub * n_paper
 tot, tot_p = sum(part.values()), sum(part.values()) - part["dem"] + dem_paper
 names = dict(dem="YADE DEM (n_sub steps) + stage bookkeeping", python="Python gather + scatter", mapping="sphere mapping",

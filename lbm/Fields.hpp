@@ -22,8 +22,11 @@ struct PsmSlots {
   std::vector<std::int32_t> pid;
   detail::AlignedVector<Real> B;
   detail::AlignedVector<Real> epsSum;
-  //! Slot fields for N cells, all cells empty.
-  void resize(std::size_t N);
+  std::vector<std::uint8_t> rowSolid; //!< per row (y + ny z): 1 if any of its cells has a slot (markRows)
+  //! Slot fields for the cells of grid, all cells empty.
+  void resize(const Grid& grid);
+  //! Recomputes rowSolid from nOverlap (after the slots changed): the sweep skips PSM work in rows without.
+  void markRows(const Grid& grid);
 };
 
 //! All per-cell arrays of the solver.

@@ -109,13 +109,14 @@ void LbmSolver::setFixedSolid(std::vector<Real> eps) {
   for (Real e : eps)
     if (!(e >= 0 && e <= 1)) throw std::invalid_argument("lbm::LbmSolver::setFixedSolid: eps must lie in [0, 1]");
   fixedEps_ = std::move(eps);
+  mapper_.invalidate();
   remap();
 }
 
 void LbmSolver::remap() {
   std::array<bool, 3> periodic{params_.periodic(0), params_.periodic(1), params_.periodic(2)};
   mapper_.map(fields_.grid(), periodic, particles_, fixedEps_, params_.subSamples, params_.weighting, params_.tau,
-              fields_.psm());
+              params_.remapTolerance, fields_.psm());
   macroValid_ = false;
 }
 

@@ -60,7 +60,9 @@ public:
   void setCellEquilibrium(std::size_t n, Real rho, const Vec3& u);
 
   //! Replaces the spheres and maps them onto the lattice (see the conventions above). angVel may be
-  //! nullptr (no rotation). Throws std::invalid_argument on a non-finite value, a radius <= 0, or a
+  //! nullptr (no rotation). Incremental: a sphere within params.remapTolerance cells of where its cells
+  //! were last sampled keeps them (SphereMapper::map; tolerance 0, the default, is bit-identical to a
+  //! full re-mapping and costs nothing for spheres that did not move); velocities are always the new ones. Throws std::invalid_argument on a non-finite value, a radius <= 0, or a
   //! diameter larger than the box on a periodic axis.
   void setParticles(std::size_t n, const Real* pos, const Real* vel, const Real* angVel, const Real* radius);
   //! Fixed (non-moving) solid fraction per cell, N values in [0, 1], or empty to remove; remapped
@@ -103,6 +105,8 @@ public:
   std::size_t machWarnings() const { return machWarnings_; }
   //! Cells covered by more than kMaxOverlap solids in the last mapping.
   std::size_t overflowCells() const { return mapper_.overflowCells(); }
+  //! Spheres the last setParticles() re-sampled (the others kept their cells).
+  std::size_t resampledParticles() const { return mapper_.resampledLast(); }
 
   //! Density (N) and SoA velocity (3 N) of every cell at the current time level (the state the next
   //! step starts from), computed on demand by one streaming pass; cached until the state changes.

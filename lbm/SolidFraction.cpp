@@ -131,24 +131,64 @@ void SphereMapper::claim(PsmSlots& slots, std::size_t N, std::size_t cell, std::
 
 void SphereMapper::map(const Grid& grid, const std::array<bool, 3>& periodic, const ParticleSet& particles,
                        const std::vector<Real>& fixedEps, int subSamples, PsmWeighting weighting, Real tau,
-                       PsmSlots& slots) {
+                       Real tolerance, PsmSlots& slots) {
+  const std::size_t np = particles.size();
+  const bool same = valid_ && refRadius_.size() == np && grid.nx == grid_.nx && grid.ny == grid_.ny &&
+                    grid.nz == grid_.nz && periodic == periodic_ && subSamples == subSamples_ &&
+                    weighting == weighting_ && tau == tau_;
+  if (!same) {
+    perParticle_.assign(np, {});
+    perParticleB_.assign(np, {});
+    refPos_.assign(3 * np, 0.0);
+    refRadius_.assign(np, 0.0);
+    grid_ = grid;
+    periodic_ = periodic;
+    subSamples_ = subSamples;
+    weighting_ = weighting;
+    tau_ = tau;
+  }
+  redo_.assign(np, 0);
+  const Real tol2 = tolerance * tolerance;
+  resampled_ = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    const Real* x = &particles.pos[3 * p];
+    const Real* X = &refPos_[3 * p];
+    const Real d2 = sq(x[0] - X[0]) + sq(x[1] - X[1]) + sq(x[2] - X[2]);
+    // d2 > tol2 (not >=): with tolerance 0 a sphere is kept only at exactly its reference centre
+    redo_[p] = !same || particles.radius[p] != refRadius_[p] || d2 > tol2 || !(d2 == d2);
+    resampled_ += redo_[p];
+  }
+  valid_ = true;
+  if (same && resampled_ == 0) return; // nothing moved beyond the tolerance: the slots are already right
+#pragma omp parallel for schedule(dynamic, 16) if (resampled_ >= 64)
+  for (std::size_t p = 0; p < np; ++p) {
+    if (!redo_[p]) continue;
+    for (int a = 0; a < 3; ++a) refPos_[3 * p + a] = particles.pos[3 * p + a];
+    refRadius_[p] = particles.radius[p];
+    std::vector<CellFraction>& cells = perParticle_[p];
+    cells.clear();
+    sphereCellFractions(grid, periodic, &particles.pos[3 * p], particles.radius[p], subSamples, cells);
+    std::vector<Real>& B = perParticleB_[p];
+    B.resize(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) B[k] = psmWeight(weighting, cells[k].eps, tau);
+  }
+  rebuild(grid, fixedEps, weighting, tau, slots);
+}
+
+void SphereMapper::rebuild(const Grid& grid, const std::vector<Real>& fixedEps, PsmWeighting weighting, Real tau,
+                           PsmSlots& slots) {
   const std::size_t N = grid.cells();
   std::memset(slots.nOverlap.data(), 0, N);
   overflow_ = 0;
   if (!fixedEps.empty())
     for (std::size_t n = 0; n < N; ++n)
       if (fixedEps[n] > 0) claim(slots, N, n, -1, fixedEps[n], psmWeight(weighting, std::min(fixedEps[n], 1.0), tau));
-
-  const std::size_t np = particles.size();
-  perParticle_.resize(np);
-#pragma omp parallel for schedule(dynamic, 16) if (np >= 64)
-  for (std::size_t p = 0; p < np; ++p) {
-    perParticle_[p].clear();
-    sphereCellFractions(grid, periodic, &particles.pos[3 * p], particles.radius[p], subSamples, perParticle_[p]);
+  for (std::size_t p = 0; p < perParticle_.size(); ++p) {
+    const std::vector<CellFraction>& cells = perParticle_[p];
+    const Real* B = perParticleB_[p].data();
+    for (std::size_t k = 0; k < cells.size(); ++k) claim(slots, N, cells[k].cell, std::int32_t(p), cells[k].eps, B[k]);
   }
-  for (std::size_t p = 0; p < np; ++p)
-    for (const CellFraction& cf : perParticle_[p])
-      claim(slots, N, cf.cell, std::int32_t(p), cf.eps, psmWeight(weighting, cf.eps, tau));
+  slots.markRows(grid);
 }
 
 } // namespace lbm

@@ -34,21 +34,42 @@ struct CellFraction {
 void sphereCellFractions(const Grid& grid, const std::array<bool, 3>& periodic, const Real centre[3], Real r,
                          int s, std::vector<CellFraction>& out);
 
-//! Builds the PSM slots of all cells from a particle set and an optional fixed-solid field.
+//! Builds the PSM slots of all cells from a particle set and an optional fixed-solid field, re-sampling
+//! only the spheres that moved (incremental mapping).
 class SphereMapper {
 public:
-  //! Clears the slots, writes the fixed solids (pid -1, eps from fixedEps where > 0, if not empty),
-  //! then every particle in order (B from the weighting; see kMaxOverlap for overflow).
-  //! Deterministic: the result does not depend on the number of threads.
+  //! Rebuilds the slots: the fixed solids first (pid -1, eps from fixedEps where > 0, if not empty), then
+  //! every particle in order (B from the weighting; see kMaxOverlap for overflow). A sphere whose centre is
+  //! within `tolerance` cells (Euclidean) of where its cells were last sampled, with the same radius, keeps
+  //! those cells (eps and B); the others are re-sampled at their new centre, which becomes their reference.
+  //! With tolerance 0 only spheres at bit-identical positions are kept, so the slots are bit-identical to a
+  //! full re-mapping; if no sphere needs re-sampling (and nothing else changed) the slots are left as they
+  //! are. Deterministic: the result does not depend on the number of threads.
   void map(const Grid& grid, const std::array<bool, 3>& periodic, const ParticleSet& particles,
-           const std::vector<Real>& fixedEps, int subSamples, PsmWeighting weighting, Real tau, PsmSlots& slots);
-  //! Cells that more than kMaxOverlap solids covered in the last map() call.
+           const std::vector<Real>& fixedEps, int subSamples, PsmWeighting weighting, Real tau, Real tolerance,
+           PsmSlots& slots);
+  //! Forgets all sampled cells: the next map() re-samples every sphere (call when the fixed solid changes).
+  void invalidate() { valid_ = false; }
+  //! Cells that more than kMaxOverlap solids covered in the last slot rebuild.
   std::size_t overflowCells() const { return overflow_; }
+  //! Spheres re-sampled by the last map() call (the others kept their cells).
+  std::size_t resampledLast() const { return resampled_; }
 
 private:
   void claim(PsmSlots& slots, std::size_t N, std::size_t cell, std::int32_t pid, Real eps, Real B);
-  std::vector<std::vector<CellFraction>> perParticle_;
-  std::size_t overflow_ = 0;
+  void rebuild(const Grid& grid, const std::vector<Real>& fixedEps, PsmWeighting weighting, Real tau, PsmSlots& slots);
+  std::vector<std::vector<CellFraction>> perParticle_; //!< cells of each sphere at its reference centre
+  std::vector<std::vector<Real>> perParticleB_;        //!< their weights B
+  std::vector<Real> refPos_, refRadius_;               //!< reference centre (3 per sphere) and radius
+  std::vector<std::uint8_t> redo_;
+  // settings the cached cells were sampled with; any change re-samples everything
+  Grid grid_{};
+  std::array<bool, 3> periodic_{};
+  int subSamples_ = 0;
+  PsmWeighting weighting_ = PsmWeighting::TauDependent;
+  Real tau_ = 0;
+  bool valid_ = false;
+  std::size_t overflow_ = 0, resampled_ = 0;
 };
 
 } // namespace lbm

@@ -23,6 +23,10 @@ struct SolverParams {
   SolidOperator solidOperator = SolidOperator::NobleTorczynski; //!< Omega^s variant
   int subSamples = 12;                                   //!< sphere mapping: s x s sample columns per cell (>= 1); 12 keeps the
                                                          //!< sphere volume within 5e-4 (8: 1.1e-3, cost ~ s^2)
+  Real remapTolerance = 0;                               //!< incremental mapping: a sphere keeps its cells while its centre is
+                                                         //!< within this many cells of where they were sampled (0: exact,
+                                                         //!< bit-identical to a full re-mapping; see lbm/README.md for the
+                                                         //!< force error of larger values; at most 0.5)
   bool computeTorque = true;                             //!< false: skip the torque sum (rotations blocked)
 
   std::array<FaceBoundary, 6> faces{};                   //!< indexed by int(Face); default all periodic
@@ -40,7 +44,7 @@ struct SolverParams {
   bool periodic(int a) const { return faces[2 * a].kind == BoundaryKind::Periodic; }
 
   //! Throws std::invalid_argument naming the offending field: grid >= 1 cell per axis, tau <= 1/2,
-  //! magic <= 0, subSamples outside [1, 64], mismatched periodic faces, non-positive rho0 or face density,
+  //! magic <= 0, subSamples outside [1, 64], remapTolerance outside [0, 0.5], mismatched periodic faces, non-positive rho0 or face density,
   //! negative or reversed bodyForceLayers,
   //! machWarn > machLimit.
   void validate() const;

@@ -55,11 +55,8 @@ SweepResult streamCollide(const SweepInput& forced, std::vector<std::vector<Real
         else rowSrc[i] = in.src + std::size_t(i) * N + g.rowIndex(ys, zs) - c[i][0];
       }
       const std::size_t base = g.rowIndex(y, z);
-      const std::uint8_t* over = in.psm->nOverlap.data() + base;
       if (interior) {
-        bool anySolid = false;
-        for (int x = 1; x < nx - 1 && !anySolid; ++x) anySolid = over[x] != 0;
-        if (anySolid)
+        if (in.psm->rowSolid[row])
           psmRow(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
         else
           fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), nx, 1, nx - 1, res);

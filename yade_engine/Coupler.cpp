@@ -97,6 +97,7 @@ struct Coupler::Impl {
         s.solidOperator = solidOperatorOf(p.solidOperator);
         s.computeTorque = p.torque;
         s.subSamples = p.subSamples;
+        s.remapTolerance = p.remapTolerance;
         for (int a = 0; a < 3; ++a) {
             lbm::FaceBoundary lo, hi;
             switch (p.boundary[a]) {

@@ -49,6 +49,11 @@ struct CouplerParams {
                                            //!< each call only: YADE's own thread count (-j) is untouched
     int subSamples = 12;                   //!< sphere mapping: s x s sample columns per cell (volume error
                                            //!< 5e-4 at 12, 1.1e-3 at 8; mapping cost ~ s^2)
+    //! Incremental sphere mapping: a grain keeps its lattice cells while its centre stays within this
+    //! fraction of dx of where they were sampled (lbm::SolverParams::remapTolerance). 0 (default): every
+    //! grain that moved at all is re-sampled, exactly as a full re-mapping; lbm/README.md gives the force
+    //! error of larger values.
+    double remapTolerance = 0;
 };
 
 //! Wall time spent inside Coupler::step, accumulated over calls [s].

@@ -228,6 +228,7 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("body_acceleration", &CouplerParams::bodyAcceleration)
         .def_readwrite("torque", &CouplerParams::torque)
         .def_readwrite("sub_samples", &CouplerParams::subSamples)
+        .def_readwrite("remap_tolerance", &CouplerParams::remapTolerance)
         .def_readwrite("threads", &CouplerParams::threads);
     py::class_<Coupler>(m, "Coupler", "PSM lattice-Boltzmann fluid: sphere arrays in, forces and torques out (SI)")
         .def(py::init<const CouplerParams&>())

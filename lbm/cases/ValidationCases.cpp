@@ -2,7 +2,9 @@
 #include "lbm/cases/ValidationCases.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -19,7 +21,36 @@ double now() {
 
 } // namespace
 
-CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureDriven) {
+NotConverged::NotConverged(std::int64_t steps, Real lastChange)
+    : std::runtime_error([&] {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "not converged after %lld steps, last relative change %.3e",
+                      static_cast<long long>(steps), lastChange);
+        return std::string(buf);
+      }()),
+      steps_(steps), lastChange_(lastChange) {}
+
+int runToSteadyVelocity(LbmSolver& s, int every, int maxSteps, Real tol) {
+  std::vector<Real> last = s.velocity();
+  int steps = 0;
+  Real relative = 0;
+  while (steps < maxSteps) {
+    s.run(every);
+    steps += every;
+    const std::vector<Real>& u = s.velocity();
+    Real change = 0, mag = 0;
+    for (std::size_t k = 0; k < u.size(); ++k) {
+      change = std::max(change, std::abs(u[k] - last[k]));
+      mag = std::max(mag, std::abs(u[k]));
+    }
+    last = u;
+    if (change <= tol * mag) return steps;
+    relative = mag > 0 ? change / mag : change;
+  }
+  throw NotConverged(steps, relative);
+}
+
+CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureDriven, int maxSteps) {
   const double t0 = now();
   SolverParams p;
   p.nx = W;
@@ -40,20 +71,9 @@ CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureD
   LbmSolver s(p);
   const Grid& g = s.grid();
   const std::size_t N = g.cells();
-  std::vector<Real> last = s.velocity();
   CaseResult r;
-  while (r.steps < 2000000) {
-    s.run(200);
-    r.steps += 200;
-    const std::vector<Real>& u = s.velocity();
-    Real change = 0, mag = 0;
-    for (std::size_t k = 0; k < u.size(); ++k) {
-      change = std::max(change, std::abs(u[k] - last[k]));
-      mag = std::max(mag, std::abs(u[k]));
-    }
-    last = u;
-    if (change <= 1e-11 * mag) break;
-  }
+  r.steps = runToSteadyVelocity(s, 200, maxSteps, 1e-11);
+  const std::vector<Real>& last = s.velocity();
   Real num = 0, den = 0, umax = 0;
   for (int x = 0; x < W; ++x) {
     Real uz = 0;
@@ -106,14 +126,15 @@ CaseResult zickHomsy(Real c, Real diameterCells, CollisionModel model, Real tau,
     return q;
   };
   CaseResult r;
-  Real Ulast = superficial();
-  while (r.steps < maxSteps) {
+  Real Ulast = superficial(), change = 0;
+  for (bool steady = false; !steady;) {
+    if (r.steps >= maxSteps) throw NotConverged(r.steps, change);
     s.run(100);
     r.steps += 100;
     const Real U = superficial();
-    const bool steady = std::abs(U - Ulast) <= tol * std::abs(U);
+    change = std::abs(U - Ulast) / std::abs(U);
+    steady = change <= tol;
     Ulast = U;
-    if (steady) break;
   }
   const Real stokes = 6 * M_PI * mu * a * Ulast;
   r.value = g * L * L * L / stokes;

@@ -5,10 +5,34 @@
     array of spheres (Zick & Homsy 1982). Each returns its error next to its wall-clock time. */
 #pragma once
 
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
 #include "lbm/Collision.hpp"
 #include "lbm/Psm.hpp"
 
+namespace lbm {
+class LbmSolver;
+}
+
 namespace lbm::cases {
+
+//! Thrown when a run reaches its step cap before its steady-state criterion holds: what it would report
+//! is not a converged value. what() is "not converged after N steps, last relative change X".
+class NotConverged : public std::runtime_error {
+public:
+  NotConverged(std::int64_t steps, Real lastChange);
+  std::int64_t steps() const { return steps_; }     //!< steps run (the cap)
+  Real lastChange() const { return lastChange_; }   //!< relative change over the last check interval
+private:
+  std::int64_t steps_;
+  Real lastChange_;
+};
+
+//! Runs s in chunks of `every` steps until the L-infinity change of the velocity field over one chunk
+//! is at most tol max|u|; returns the steps taken. Throws NotConverged when maxSteps are reached first.
+int runToSteadyVelocity(LbmSolver& s, int every, int maxSteps, Real tol);
 
 //! Outcome of one run.
 struct CaseResult {
@@ -24,8 +48,9 @@ struct CaseResult {
 
 //! Plane Poiseuille between walls at x = 0 and x = W (W cells), periodic y (1 cell), along z either a
 //! Guo body force (1 cell, periodic) or pressure faces (4 cells). Diffusive scaling u_max = 0.08 / W.
-//! Runs until the velocity changes by less than 1e-11 of its maximum over 200 steps.
-CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureDriven);
+//! Runs until the velocity changes by less than 1e-11 of its maximum over 200 steps; throws NotConverged
+//! after maxSteps.
+CaseResult planePoiseuille(int W, CollisionModel model, Real tau, bool pressureDriven, int maxSteps = 2000000);
 
 //! Zick & Homsy (1982) K for solid fraction c (0.027, 0.064, 0.125, 0.216, 0.343, 0.45 or 0.5236);
 //! throws std::invalid_argument for other values.
@@ -34,7 +59,7 @@ Real zickHomsyReference(Real c);
 //! Simple cubic array: one fixed sphere in a periodic cube of L = round(d / (2 (3c / 4 pi)^(1/3))) cells,
 //! radius a = L (3c / 4 pi)^(1/3) (so c is exact), driven by a Guo body force g along z with U ~ 1e-3.
 //! K = g L^3 / (6 pi rho nu a U), U the superficial velocity (DESIGN.md, Zick & Homsy notes).
-//! Steady when U changes by less than tol (relative) over 100 steps.
+//! Steady when U changes by less than tol (relative) over 100 steps; throws NotConverged after maxSteps.
 CaseResult zickHomsy(Real c, Real diameterCells, CollisionModel model, Real tau,
                      SolidOperator op = SolidOperator::NobleTorczynski, Real tol = 1e-6, int maxSteps = 200000);
 

@@ -3,7 +3,7 @@
 
 usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|test] [--out DIR] [--yes]
            [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
-           [--stop-after K] [--resume DIR] [--dry-from RUN_DIR]
+           [--stop-after K] [--resume DIR] [--dry-from RUN_DIR] [--fields]
 
 Stages (each printed with progress on stderr):
   1. sample: polydisperse spheres from a sieve curve (--psd FILE: size mm, percent finer by mass; a
@@ -23,9 +23,11 @@ Stages (each printed with progress on stderr):
 --dry-from RUN_DIR starts from the dry, frictional state another run saved (RUN_DIR/checkpoint/dry.*):
 the parameters that shape it (grains, stiffness, friction, deposition) must be the same; the wet ones
 (lattice, fluid model, wet damping, stages) may differ. The convergence study uses it.
-Output in DIR (default results/column-<preset>): snapshots/*.h5, stages.csv, series.json, layers.csv,
-figures/*.png, summary.json, summary.txt, checkpoint/ (YADE save + fluid state of the last completed
-stage; --resume DIR continues a killed run from there with the same results to round-off).
+Output in DIR (default results/column-<preset>): snapshots/*.h5 (with --fields also the lattice's 3D
+fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chains at rest, at onset and
+after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
+state of the last completed stage; --resume DIR continues a killed run from there with the same results
+to round-off).
 
 How the gradient is imposed: the weakly compressible lattice cannot carry an excess pressure drop of
 rho_f g i H (a lattice density jump of order 1 at these resolutions), so the mean gradient G = rho_f g i_o
@@ -115,6 +117,8 @@ P = dict(
     layers=10,                # analysis layers asked for (numbered 1 at the top); fewer if the bed cannot hold them
     rev_dmax=2.0,             # every analysis layer at least this many d_max thick (Haq et al. 2023, section 3.2)
     boundary_dmax=1.0,        # boundary layer on the floor left out of the analysis, in d_max
+    fields=False,             # store the lattice's 3D fields (velocity, pressure, solid fraction) in every
+    #                         snapshot (--fields; ParaView through fluidise export; ~5-10 B per cell compressed)
 )
 
 PRESETS = {
@@ -153,6 +157,8 @@ def parse_args(argv):
                 a[flags[tok]] = next(it)
             elif tok == "--yes":
                 a["yes"] = True
+            elif tok == "--fields":
+                a["sets"].append("fields=True")
             elif tok == "--stages":
                 a["stages"] = [float(x) for x in next(it).split(",")]
             elif tok == "--set":
@@ -461,7 +467,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
 def snapshot(st, eng, k, name):
     g = st.geometry
     path = os.path.join(st.out, "snapshots", "%02d_%s.h5" % (k, name))
-    fy.write_snapshot(path, O, box=((0, 0, 0), (g.L, g.L, g.z_sieve)), engine=eng)
+    fy.write_snapshot(path, O, box=((0, 0, 0), (g.L, g.L, g.z_sieve)), engine=eng, fields=st.params["fields"])
     return path
 
 
@@ -621,7 +627,7 @@ def run(a):
         print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)
         return 0
     from fluidise import column_report
-    column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES)
+    column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES, cli=fluidise_cli())
     print("[column] done: %s (summary.txt, figures/)" % st.out, file=sys.stderr)
     return 0
 

@@ -111,7 +111,9 @@ def summary(series, meta, paper):
         bed=bed, layers=layers, paper=paper, layer_plan=plan, layer_note=_plan_note(plan),
         flow=flow_curve(meta), dry=meta.get("dry"), timing=timing,
         overlap_max_d=max(r.get("overlap_max_d", 0.0) for r in rows),
-        n_sub=[r.get("n_sub") for r in rows], dt_dem=[r.get("dt_dem") for r in rows])
+        n_sub=[r.get("n_sub") for r in rows], dt_dem=[r.get("dt_dem") for r in rows],
+        snapshot_MB=sum(os.path.getsize(s) for s in meta["snapshots"] if os.path.exists(s)) / 1e6,
+        fields=bool(meta["params"].get("fields")))
 
 
 def _plan_note(plan):
@@ -158,6 +160,8 @@ def summary_text(sm):
         % (sm["overlap_max_d"], "%d-%d" % (min(x for x in sm["n_sub"] if x), max(x for x in sm["n_sub"] if x)),
            tm["wall_total"], tm["wall_dry"], tm["wall_wet"], tm["wall_lbm"], tm["wall_mapping"], tm["wall_python"],
            tm["wall_dem"]),
+        "snapshots: %.1f MB%s; ParaView files in vtk/ (series.pvd)" % (
+            sm["snapshot_MB"], " with the 3D fluid fields (--fields)" if sm["fields"] else ""),
         "",
         "per layer (1 = top)    Z rest  Z onset  Z50 on  Ms onset  R onset  B_R onset %  sliding onset",
     ]
@@ -299,9 +303,56 @@ def figures(series, meta, outdir):
     return saved
 
 
-def write(out, series, meta, paper):
-    """Figures into out/figures, summary.json and summary.txt into out (atomically)."""
+def force_chains(out, series, meta, cli=None):
+    """ParaView files of every snapshot in out/vtk (``fluidise export``, the analysis's layers) and the
+    force network at rest, at onset and after onset rendered on one f_n scale (the largest f_n at rest):
+    figures/force_chains_{rest,onset,after_onset}.png and the three side by side in figures/force_chains.png.
+    Returns the paths written."""
+    from . import views
+    plan = meta["bed"]["plan"]
+    snaps = meta["snapshots"]
+    ex = views.export(snaps, os.path.join(out, "vtk"), layers=plan["layers"], reference=snaps[0],
+                      exclude_bottom=plan["boundary"], cli=cli)
+    k_on = onset(series, meta)["stage"]
+    keys = [("rest", 0)]
+    if k_on is not None:
+        keys.append(("onset", k_on))
+        if k_on + 1 < len(snaps):
+            keys.append(("after_onset", k_on + 1))
+    figdir = os.path.join(out, "figures")
+    os.makedirs(figdir, exist_ok=True)
+    rows = meta["rows"]
+    fn_max, pngs = None, []
+    for name, k in keys:
+        v = ex["snapshots"][k]
+        png = os.path.join(figdir, "force_chains_%s.png" % name)
+        r = views.render_force_chains(v["contacts"], v["particles"], png=png + ".tmp.png", fn_max=fn_max,
+                                      title="%s: %s, i_o = %.3f" % (name.replace("_", " "), rows[k]["stage"],
+                                                                    rows[k]["i_o_target"]))
+        os.replace(png + ".tmp.png", png)
+        fn_max = fn_max or r["fn_max"]
+        pngs.append(png)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    imgs = [plt.imread(p) for p in pngs]
+    fig, axes = plt.subplots(1, len(imgs), figsize=(4.2 * len(imgs), 4.2 * max(i.shape[0] / i.shape[1] for i in imgs)))
+    for ax, img in zip([axes] if len(imgs) == 1 else axes, imgs):
+        ax.imshow(img)
+        ax.axis("off")
+    fig.tight_layout()
+    both = os.path.join(figdir, "force_chains.png")
+    fig.savefig(both + ".tmp.png", dpi=110)
+    os.replace(both + ".tmp.png", both)
+    plt.close(fig)
+    return pngs + [both]
+
+
+def write(out, series, meta, paper, cli=None):
+    """Figures into out/figures (and the ParaView files in out/vtk), summary.json and summary.txt into
+    out (atomically)."""
     figures(series, meta, os.path.join(out, "figures"))
+    force_chains(out, series, meta, cli=cli)
     sm = summary(series, meta, paper)
     with open(os.path.join(out, "summary.json.tmp"), "w") as f:
         json.dump(sm, f, indent=1)

@@ -27,11 +27,9 @@ po::options_description analyseOptions() {
         "whole-bed row); several snapshots form a series (e.g. one per gradient stage).\n"
         "Layer 1 is the top slab. Conventions, columns and JSON keys: analysis/README.md.\noptions");
     d.add_options()("help,h", "this help")
-        ("reference", po::value<std::string>(), "reference snapshot: its slab bounds are reused and B_R is computed against it")
-        ("layers", po::value<int>()->default_value(10), "number of slabs n_L")
-        ("axis", po::value<std::string>()->default_value("z"), "layering axis: x, y or z (gravity along it)")
-        ("z-range", po::value<std::string>(), "A B: bed floor and top [m] (default box floor and max(z + r))")
-        ("exclude-bottom", po::value<double>()->default_value(0.0), "height [m] of an excluded bottom boundary slab")
+        ("reference", po::value<std::string>(), "reference snapshot: its slab bounds are reused and B_R is computed against it");
+    addLayerOptions(d);
+    d.add_options()
         ("slide-tol", po::value<double>()->default_value(1e-3), "a contact slides when Si >= 1 - tol")
         ("hist-bins", po::value<int>()->default_value(20), "bins of the Si histogram over [0, 1)")
         ("metrics", po::value<std::string>(), "comma list of z,ms,si,r,br,stress,void,ihyd (default: all the inputs allow)")
@@ -82,17 +80,7 @@ int runAnalyse(int argc, char** argv) {
         const auto files = vm["snapshot"].as<std::vector<std::string>>();
 
         analysis::LayerAnalysis::Params p;
-        p.layers.layers = vm["layers"].as<int>();
-        const std::string axis = vm["axis"].as<std::string>();
-        if (axis != "x" && axis != "y" && axis != "z") throw UsageError("--axis: '" + axis + "' is not x, y or z");
-        p.layers.axis = axis[0] - 'x';
-        if (vm.count("z-range")) {
-            const auto v = parseNumbers("--z-range", vm["z-range"].as<std::string>(), 2);
-            if (!(v[1] > v[0])) throw UsageError("--z-range: top must be above the floor");
-            p.layers.floor = v[0];
-            p.layers.top = v[1];
-        }
-        p.layers.excludeBottom = vm["exclude-bottom"].as<double>();
+        p.layers = layerParams(vm);
         p.slideTolerance = vm["slide-tol"].as<double>();
         p.histogramBins = vm["hist-bins"].as<int>();
         const bool explicitMetrics = vm.count("metrics") > 0;

@@ -9,12 +9,14 @@ Resumable: a run with a summary is done; a run with a checkpoint continues with 
 started again from scratch. Runs that change only the wet stages (lattice, fluid model, wet damping)
 start from the base case's dry state (--dry-from), so the difference they show is theirs alone. Output
 in OUT: runs/NAME/ (each a full column output), convergence.csv (one row per run), convergence.md (the
-table and the conclusion), convergence.png (difference against wall time), progress.log.
+table and the conclusion), convergence.png (difference against run time), progress.log. A file
+OUT/PAUSE holds the ladder between two runs until it is removed.
 
 The conclusion: for each quantity, the seed spread (max - min over the seeds of the base case) is the
 noise; within each ladder (stiffness, resolution, bed size, ...) the reference is the stiffest / finest
 / largest run that finished, and the cheapest setting whose value lies within the seed spread of the
-reference is named, quantity by quantity.
+reference is named, quantity by quantity. Cost is the run's CPU time (all threads; on a shared machine
+the wall time also measures the neighbours), reported next to its wall time.
 """
 import csv
 import json
@@ -39,10 +41,10 @@ RUNS = [
     ("trt_eq33", "fluid model", "TRT / Eq. 33", {"collision": "trt", "solid_operator": "solid-eq"}, "base", []),
     ("damping0", "wet damping", 0.0, {"damping_wet": 0.0}, "base", []),
     ("E3MPa", "young", 3e6, {"young": 3e6}, None, []),
-    ("depmu03", "deposition", "mu = 0.3", {"deposition_mu": 0.3}, None, []),
-    ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),
     ("E30MPa", "young", 3e7, {"young": 3e7}, None, []),
+    ("depmu03", "deposition", "mu = 0.3", {"deposition_mu": 0.3}, None, []),
     ("tall", "bed size", 7200, {"n_grains": 7200}, None, []),
+    ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),
     ("E300MPa_rest", "young (rest)", 3e8, {"young": 3e8}, None, ["--stop-after", "0"]),
 ]
 BASE_VALUES = {"seed": 7, "cells_dmin": 5, "fluid model": "BGK / Eq. 28", "wet damping": 0.05, "young": 3e5,
@@ -194,8 +196,8 @@ def report(out):
     os.replace(path + ".tmp", path)
     spreads = {k: spread(rows, k) for k, _, _ in QUANTITIES}
     base = next((r for r in rows if r["name"] == "base"), None)
-    lines = ["| run | varied | value | " + " | ".join(lab for _, lab, _ in QUANTITIES) + " | wall [min] | steady |",
-             "|" + "---|" * (len(QUANTITIES) + 5)]
+    lines = ["| run | varied | value | " + " | ".join(lab for _, lab, _ in QUANTITIES) +
+             " | CPU [min] | wall [min] | steady |", "|" + "---|" * (len(QUANTITIES) + 6)]
     for r in rows:
         cells = []
         for k, _, fmt in QUANTITIES:
@@ -204,8 +206,9 @@ def report(out):
             if v is not None and base and r is not base and base.get(k) is not None and k != "overlap_max_d":
                 cell += " (%+.3g)" % (v - base[k])
             cells.append(cell)
-        lines.append("| %s | %s | %s | %s | %.1f | %s |" % (r["name"], r["ladder"], ladder_value(r, r["ladder"]),
-                                                         " | ".join(cells), r["wall_total"] / 60, r["steady"]))
+        lines.append("| %s | %s | %s | %s | %.1f | %.1f | %s |" % (
+            r["name"], r["ladder"], ladder_value(r, r["ladder"]), " | ".join(cells), r["cpu_total"] / 60,
+            r["wall_total"] / 60, r["steady"]))
     lines += ["", "Differences in brackets are to the base case. Seed spread (max - min over %d seeds): %s" % (
         sum(1 for r in rows if r["ladder"] == "seed"),
         ", ".join("%s %s" % (lab, "-" if spreads[k] is None else fmt % spreads[k]) for k, lab, fmt in QUANTITIES)), ""]
@@ -246,8 +249,8 @@ def conclusion(rows, spreads):
             if spreads.get(k) is None or ref.get(k) is None or k == "overlap_max_d":
                 continue
             ok = [r for r in rung if r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
-            cheapest = min(ok, key=lambda r: r["wall_total"]) if ok else None
-            parts.append("%s: %s" % (lab, "%s (%.0f min)" % (ladder_value(cheapest, ladder), cheapest["wall_total"] / 60)
+            cheapest = min(ok, key=lambda r: r["cpu_total"]) if ok else None
+            parts.append("%s: %s" % (lab, "%s (%.0f CPU min)" % (ladder_value(cheapest, ladder), cheapest["cpu_total"] / 60)
                                      if cheapest else "none"))
         out.append("- %s (reference %s = %s): %s" % (ladder, ref["name"], ladder_value(ref, ladder), "; ".join(parts)))
     return out
@@ -270,12 +273,12 @@ def figure(out, rows, spreads):
         for r in rows:
             if r.get(k) is None or base is None or base.get(k) is None:
                 continue
-            ax.plot(r["wall_total"] / 60, abs(r[k] - base[k]) / spreads[k], markers.get(r["ladder"], "o"),
+            ax.plot(r["cpu_total"] / 60, abs(r[k] - base[k]) / spreads[k], markers.get(r["ladder"], "o"),
                     label=r["name"])
-            ax.annotate(r["name"], (r["wall_total"] / 60, abs(r[k] - base[k]) / spreads[k]), fontsize=6)
+            ax.annotate(r["name"], (r["cpu_total"] / 60, abs(r[k] - base[k]) / spreads[k]), fontsize=6)
         ax.axhline(1.0, color="k", ls="--", lw=0.8)
         ax.set_xscale("log")
-        ax.set_xlabel("wall time [min]")
+        ax.set_xlabel("run time [CPU min, both cores]")
         ax.set_ylabel("|%s - base| / seed spread" % lab)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(qs):]:
@@ -321,6 +324,8 @@ def main(argv):
         for run in RUNS:
             if only and run[0] not in only:
                 continue
+            while os.path.exists(os.path.join(out, "PAUSE")):  # between runs: e.g. a benchmark on an idle machine
+                time.sleep(10)
             launch(out, run, yade, jobs)
             report(out)
     report(out)

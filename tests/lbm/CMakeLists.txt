@@ -2,12 +2,13 @@
 # lbm tests. "unit;lbm": fast (< ~2 s in Release), also run under ASan+UBSan.
 # "lbm;physics": validations with steady states and convergence studies (Release only, ~1 min).
 fluidise_add_gtest(lbm_unit_tests
-  SOURCES ConservationTest.cpp ConvergenceTest.cpp DescriptorTest.cpp ForceTorqueTest.cpp GuardsTest.cpp PsmTest.cpp
+  SOURCES ConservationTest.cpp ConvergenceTest.cpp DescriptorTest.cpp ForceTorqueTest.cpp GuardsTest.cpp IncrementalMappingTest.cpp PsmTest.cpp
           SolidFractionTest.cpp UnitsTest.cpp VtkWriterTest.cpp
   LIBS lbm lbm_vtk lbm_cases
   LABELS "unit;lbm")
 fluidise_add_gtest(lbm_physics_tests
-  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp OpenBoundaryTest.cpp PsmPlugTest.cpp ZickHomsyTest.cpp
+  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp OpenBoundaryTest.cpp PsmPlugTest.cpp RemapToleranceTest.cpp
+          ZickHomsyTest.cpp
   LIBS lbm lbm_cases
   LABELS "lbm;physics")
 

@@ -188,3 +188,42 @@ TEST(Coupler, SeepageMomentumBalanceInsideAndAboveTheForcedLayers) {
     Coupler c(p);
     EXPECT_THROW(c.setSeepage(G, 0.006, 0.001), std::invalid_argument);
 }
+
+TEST(Coupler, RemapToleranceReachesTheLatticeInCells) {
+    // CouplerParams.remapTolerance is a fraction of dx, handed to lbm::SolverParams::remapTolerance (cells).
+    // Reference: the lattice solver run directly with the same tolerance; a grain moving 0.02 dx per step
+    // keeps its cells under 0.05 dx, so the forces of both must agree to round-off of the SI conversion
+    // (1e-12 relative), and differ from the tolerance-0 run (where the cells follow the grain).
+    CouplerParams p = periodicBox();
+    p.gravity = {0, 0, 0};
+    p.remapTolerance = 0.05;
+    Coupler c(p), exact([&] { CouplerParams q = p; q.remapTolerance = 0; return q; }());
+    lbm::SolverParams sp;
+    sp.nx = sp.ny = sp.nz = 32;
+    sp.tau = p.tau;
+    sp.remapTolerance = 0.05;
+    lbm::LbmSolver solver(sp);
+    const lbm::Units u = lbm::Units::fromViscosity(p.dx, p.nuF, p.tau, p.rhoF);
+    OneSphere s;
+    s.vel[0] = 0.02 * p.dx / c.dtLbm();
+    const double lv[3] = {0.02, 0, 0}, lw[3] = {0, 0, 0}, lr = 4;
+    for (int k = 0; k < 3; ++k) {
+        const double pos[3] = {s.pos[0] + k * 0.02 * p.dx, s.pos[1], s.pos[2]};
+        const double lp[3] = {16 + k * 0.02, 16, 16};
+        c.step(1, pos, s.vel, s.ang, &s.radius);
+        exact.step(1, pos, s.vel, s.ang, &s.radius);
+        solver.setParticles(1, lp, lv, lw, &lr);
+        solver.step();
+        EXPECT_EQ(solver.resampledParticles(), k == 0 ? 1u : 0u) << "step " << k;
+    }
+    const double fSI = u.forceToSI(solver.particleForces()[0]);
+    EXPECT_NEAR(c.forces()[0], fSI, 1e-12 * std::abs(fSI));
+    EXPECT_NE(c.forces()[0], exact.forces()[0]);
+    p.remapTolerance = 0.6; // more than half a cell is refused
+    try {
+        Coupler bad(p);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_THAT(e.what(), HasSubstr("remapTolerance"));
+    }
+}

@@ -112,6 +112,8 @@ public:
   //! step starts from), computed on demand by one streaming pass; cached until the state changes.
   const std::vector<Real>& density();
   const std::vector<Real>& velocity();
+  //! The PSM slots of the last mapping (read-only; e.g. for a traffic model of the sweep).
+  const PsmSlots& psmSlots() const { return fields_.psm(); }
   //! Total solid fraction of every cell (N, may exceed 1 where grains overlap).
   std::vector<Real> solidFraction() const;
   //! Per z slice: mean excess pressure over the fluid, superficial u_z, porosity (SliceProfiles.hpp).

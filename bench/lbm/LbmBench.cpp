@@ -2,8 +2,14 @@
 // lbm-bench: throughput of the D3Q19 sweep in MLUPS (million lattice-cell updates per second) for
 //   (1) a periodic pure-fluid box (TRT, vectorised fast path), and
 //   (2) a packed bed of spheres with PSM on (FCC lattice of jittered spheres, porosity ~0.4, d = 8 cells),
-// with 1 and 2 threads, against the roofline MLUPS_max = B / 304 B, B the non-temporal triad bandwidth
-// measured in the same run with the same thread count. Usage: lbm-bench [n (default 200)] [steps (default 20)]
+// with 1 and 2 threads, against the roofline MLUPS_max = B / (bytes the sweep moves per cell), B the
+// STREAM-like non-temporal triad bandwidth measured in the same run with the same thread count.
+// Also the cost of re-mapping the bed: unmoved (the incremental mapping keeps every sphere's cells) and
+// with every sphere moved (all re-sampled), next to one PSM step.
+// Usage: lbm-bench [n (default 200)] [steps (default 20)]. Run it on an idle machine: a build or another
+// run on the same cores lowers every number here (scripts/lbm_throughput.sh checks the load first).
+// Last line (machine-readable): mlups_fluid_1t= mlups_fluid_2t= mlups_psm_2t= roofline_mlups_2t=
+// bytes_per_cell= remap_static_ms= step_psm_ms= remap_moving_ms=
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,12 +61,34 @@ Bed fccBed(int n, Real d) {
   return bed;
 }
 
-//! MLUPS of `steps` sweeps after one warm-up step.
-double mlups(LbmSolver& s, int steps) {
+//! Seconds per step of `steps` sweeps after one warm-up step.
+double secondsPerStep(LbmSolver& s, int steps) {
   s.step();
   const double t0 = seconds();
   s.run(steps);
-  return double(s.grid().cells()) * steps / (seconds() - t0) / 1e6;
+  return (seconds() - t0) / steps;
+}
+
+//! Memory traffic of one sweep per cell (the roofline's bytes): 19 populations read and 19 written with
+//! streaming stores (no read for ownership), 2 x 19 x 8 = 304 B, plus the PSM slots the sweep reads: the
+//! slot count of every cell in a row holding solid (1 B) and B + particle id of every used slot (12 B).
+double sweepBytesPerCell(const LbmSolver& s) {
+  const PsmSlots& psm = s.psmSlots();
+  const Grid& g = s.grid();
+  double slotBytes = 0;
+  for (std::size_t r = 0; r < psm.rowSolid.size(); ++r)
+    if (psm.rowSolid[r]) slotBytes += g.nx;
+  for (std::uint8_t k : psm.nOverlap) slotBytes += 12.0 * std::min<int>(k, kMaxOverlap);
+  return 2.0 * d3q19::Q * sizeof(Real) + slotBytes / double(g.cells());
+}
+
+struct CaseLine {
+  double mlups = 0, bytes = 0, roof = 0;
+};
+
+void printCase(const char* name, int threads, const CaseLine& c) {
+  std::printf("  %-22s %dt: %7.1f MLUPS | %5.0f B/cell | roofline %6.1f MLUPS | %4.0f %% of roofline\n", name,
+              threads, c.mlups, c.bytes, c.roof, 100 * c.mlups / c.roof);
 }
 
 } // namespace
@@ -71,47 +99,63 @@ int main(int argc, char** argv) {
   const std::size_t triadN = (std::size_t(1) << 30) / 8 / 3 * 3 / 2; // 3 arrays, 1.5 GiB in total
   std::printf("lbm-bench: %d^3 cells, %d timed steps per case, D3Q19 double precision, TRT\n", n, steps);
 
-  double bw[3] = {0, 0, 0}, fluid[3] = {0, 0, 0}, psm[3] = {0, 0, 0}, mapSec[3] = {0, 0, 0};
-  double bytesPerCell = 0, porosity = 0, diameter = 0, eps = 0;
+  double bw[3] = {0, 0, 0};
+  CaseLine fluid[3], psm[3];
+  double remapStatic[3] = {0, 0, 0}, remapMoving[3] = {0, 0, 0}, stepPsm[3] = {0, 0, 0};
+  double memoryPerCell = 0, porosity = 0, diameter = 0, eps = 0;
   std::size_t spheres = 0, overflow = 0;
   for (int t : {1, 2}) {
     omp_set_num_threads(t);
-    bw[t] = bench::triadBandwidth(triadN, 5);
+    bw[t] = bench::triadBandwidth(triadN, 10);
     SolverParams p;
     p.nx = p.ny = p.nz = n;
     p.tau = 0.8;
     {
       LbmSolver s(p);
       s.initialiseEquilibrium(1.0, Vec3(0.01, 0.005, 0));
-      fluid[t] = mlups(s, steps);
-      bytesPerCell = s.bytesPerCell();
+      fluid[t].mlups = double(s.grid().cells()) / secondsPerStep(s, steps) / 1e6;
+      fluid[t].bytes = sweepBytesPerCell(s);
+      fluid[t].roof = bw[t] / fluid[t].bytes / 1e6;
+      memoryPerCell = s.bytesPerCell();
     }
     {
       LbmSolver s(p);
-      const Bed bed = fccBed(n, 8.0);
-      spheres = bed.radius.size();
+      Bed bed = fccBed(n, 8.0);
+      const std::size_t np = bed.radius.size();
+      spheres = np;
       porosity = 1 - bed.solid;
       diameter = bed.diameter;
       s.initialiseEquilibrium(1.0, Vec3(0, 0, 0.001));
-      s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data()); // allocates
-      const double t0 = seconds(); // steady-state cost of one re-mapping (done every coupled step)
-      s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
-      mapSec[t] = seconds() - t0;
+      s.setParticles(np, bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data()); // allocates, samples all
+      double t0 = seconds(); // a bed at rest (every coupled step hands the positions again)
+      s.setParticles(np, bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
+      remapStatic[t] = seconds() - t0;
+      for (std::size_t k = 0; k < np; ++k) bed.pos[3 * k + 2] += 0.1; // every sphere moved: all re-sampled
+      t0 = seconds();
+      s.setParticles(np, bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
+      remapMoving[t] = seconds() - t0;
       overflow = s.overflowCells();
       eps = 0;
       for (Real e : s.solidFraction()) eps += std::min(e, 1.0);
       eps /= double(s.grid().cells());
-      psm[t] = mlups(s, steps);
+      stepPsm[t] = secondsPerStep(s, steps);
+      psm[t].mlups = double(s.grid().cells()) / stepPsm[t] / 1e6;
+      psm[t].bytes = sweepBytesPerCell(s);
+      psm[t].roof = bw[t] / psm[t].bytes / 1e6;
     }
-    const double roof = bw[t] / 304.0 / 1e6;
-    std::printf("threads %d: triad %.1f GB/s -> roofline %.1f MLUPS | fluid %.1f MLUPS (%.0f%%) | PSM bed %.1f MLUPS "
-                "(%.0f%%), sphere mapping %.3f s\n",
-                t, bw[t] / 1e9, roof, fluid[t], 100 * fluid[t] / roof, psm[t], 100 * psm[t] / roof, mapSec[t]);
+    std::printf("threads %d: non-temporal triad %.1f GB/s\n", t, bw[t] / 1e9);
+    printCase("periodic fluid box", t, fluid[t]);
+    printCase("PSM bed", t, psm[t]);
+    std::printf("  re-mapping the bed: unmoved %.3f ms, all spheres moved %.1f ms; one PSM step %.1f ms "
+                "(unmoved re-mapping = %.2f %% of a step)\n",
+                1e3 * remapStatic[t], 1e3 * remapMoving[t], 1e3 * stepPsm[t], 100 * remapStatic[t] / stepPsm[t]);
   }
   std::printf("bed: %zu spheres, d = %.2f cells, porosity %.3f (mapped %.3f), %zu cells with > %d solids; "
               "memory %.0f bytes per cell\n",
-              spheres, diameter, porosity, 1 - eps, overflow, kMaxOverlap, bytesPerCell);
-  std::printf("mlups_fluid_1t=%.1f mlups_fluid_2t=%.1f mlups_psm_2t=%.1f roofline_mlups_2t=%.1f bytes_per_cell=%.0f\n",
-              fluid[1], fluid[2], psm[2], bw[2] / 304.0 / 1e6, bytesPerCell);
+              spheres, diameter, porosity, 1 - eps, overflow, kMaxOverlap, memoryPerCell);
+  std::printf("mlups_fluid_1t=%.1f mlups_fluid_2t=%.1f mlups_psm_2t=%.1f roofline_mlups_2t=%.1f bytes_per_cell=%.0f "
+              "remap_static_ms=%.3f step_psm_ms=%.1f remap_moving_ms=%.1f\n",
+              fluid[1].mlups, fluid[2].mlups, psm[2].mlups, fluid[2].roof, fluid[2].bytes, 1e3 * remapStatic[2],
+              1e3 * stepPsm[2], 1e3 * remapMoving[2]);
   return 0;
 }

@@ -16,27 +16,37 @@
 namespace lbm::bench {
 
 namespace {
+//! a[lo, hi) = b + s c with non-temporal stores of the widest vector the build targets; lo is a multiple
+//! of 8 (64 B), so every streamed store fills whole cache lines.
 void triad(double* a, const double* b, const double* c, double s, std::size_t lo, std::size_t hi) {
-#if defined(__AVX__)
-  const __m256d vs = _mm256_set1_pd(s);
   std::size_t i = lo;
-  for (; i < hi && (reinterpret_cast<std::uintptr_t>(a + i) & 31u); ++i) a[i] = b[i] + s * c[i];
+#if defined(__AVX512F__)
+  const __m512d vs = _mm512_set1_pd(s);
+  for (; i + 8 <= hi; i += 8)
+    _mm512_stream_pd(a + i, _mm512_fmadd_pd(vs, _mm512_load_pd(c + i), _mm512_load_pd(b + i)));
+#elif defined(__AVX__)
+  const __m256d vs = _mm256_set1_pd(s);
   for (; i + 4 <= hi; i += 4)
-    _mm256_stream_pd(a + i, _mm256_add_pd(_mm256_loadu_pd(b + i), _mm256_mul_pd(vs, _mm256_loadu_pd(c + i))));
-  for (; i < hi; ++i) a[i] = b[i] + s * c[i];
-#else
-  for (std::size_t i = lo; i < hi; ++i) a[i] = b[i] + s * c[i];
+    _mm256_stream_pd(a + i, _mm256_add_pd(_mm256_load_pd(b + i), _mm256_mul_pd(vs, _mm256_load_pd(c + i))));
 #endif
+  for (; i < hi; ++i) a[i] = b[i] + s * c[i];
 }
 } // namespace
 
 double triadBandwidth(std::size_t n, int reps) {
+  n = n / 8 * 8;
   detail::AlignedVector<double> a(n), b(n), c(n);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) { // first touch by the thread that streams it
-    a[i] = 0;
-    b[i] = 1;
-    c[i] = 2;
+  // Static 64-byte aligned chunks, the same for the first touch and the timed loop (each thread streams
+  // the pages it placed).
+  auto chunk = [n](std::size_t t, std::size_t T) { return n / 8 * t / T * 8; };
+#pragma omp parallel
+  {
+    const std::size_t T = omp_get_num_threads(), t = omp_get_thread_num();
+    for (std::size_t i = chunk(t, T); i < chunk(t + 1, T); ++i) {
+      a[i] = 0;
+      b[i] = 1;
+      c[i] = 2;
+    }
   }
   double best = 0;
   for (int r = 0; r < reps; ++r) {
@@ -44,7 +54,7 @@ double triadBandwidth(std::size_t n, int reps) {
 #pragma omp parallel
     {
       const std::size_t T = omp_get_num_threads(), t = omp_get_thread_num();
-      triad(a.data(), b.data(), c.data(), 0.5, n * t / T, n * (t + 1) / T);
+      triad(a.data(), b.data(), c.data(), 0.5, chunk(t, T), chunk(t + 1, T));
       detail::streamingFence();
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

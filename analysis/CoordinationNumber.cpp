@@ -39,9 +39,16 @@ void CoordinationNumber::compute(const ContactNetwork& net, const LayerBinning& 
     forEachGroup(bins, [&](int g, const std::uint32_t* b, const std::uint32_t* e) {
         Result& r = groups_[g];
         hist.assign(1, 0);
-        std::size_t inc = 0, inc50 = 0, n50 = 0, inc85 = 0, n85 = 0;
+        std::size_t inc = 0, inc50 = 0, n50 = 0, inc85 = 0, n85 = 0, inside = 0;
+        const int n = bins.numLayers();
+        const auto& layerOf = bins.layerOf();
         for (const std::uint32_t* it = b; it != e; ++it) {
             const std::uint32_t nc = net.count(*it);
+            for (const std::uint32_t* k = net.begin(*it); k != net.end(*it); ++k) {
+                const std::uint32_t other = net.first(*k) == *it ? net.second(*k) : net.first(*k);
+                const int lo = layerOf[other];
+                if (g < n ? lo == g + 1 : lo > 0) ++inside; // group g < n is layer g + 1; g == n the bed
+            }
             const double d = 2.0 * parts.radius[*it];
             inc += nc;
             if (d >= d50_) inc50 += nc, ++n50;
@@ -54,6 +61,7 @@ void CoordinationNumber::compute(const ContactNetwork& net, const LayerBinning& 
         r.Z = r.Np ? static_cast<double>(inc) / r.Np : nan;
         r.Zd50 = n50 ? static_cast<double>(inc50) / n50 : nan;
         r.Zd85 = n85 ? static_cast<double>(inc85) / n85 : nan;
+        r.ZinLayer = r.Np ? static_cast<double>(inside) / r.Np : nan;
         r.Z50 = nan;
         r.cdf.clear();
         if (r.Np == 0) return;

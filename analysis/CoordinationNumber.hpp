@@ -17,7 +17,10 @@ namespace analysis {
 //! are the same mean over the group's particles of diameter d >= d50 resp. d >= d85, with d50, d85 the
 //! mass-based sizes of the whole sample: the smallest diameter d such that the grains of diameter <= d
 //! hold at least 50 % (85 %) of the mass. cdf[k] is the fraction of the group's particles with
-//! n_c <= k (k = 0..max n_c) and Z50 its median, the smallest k with cdf[k] >= 1/2.
+//! n_c <= k (k = 0..max n_c) and Z50 its median, the smallest k with cdf[k] >= 1/2. ZinLayer is the
+//! other counting convention: the mean number of contacts with particles of the same group only (a
+//! layer's particles with that layer's; the bed's with the bed's), i.e. the contacts across a slab face
+//! are not counted.
 class CoordinationNumber {
 public:
     struct Params {};
@@ -28,6 +31,7 @@ public:
         double Zd50 = 0.0;       //!< mean n_c of grains with d >= d50 (NaN if none)
         double Zd85 = 0.0;       //!< mean n_c of grains with d >= d85 (NaN if none)
         double Z50 = 0.0;        //!< median n_c (NaN for an empty group)
+        double ZinLayer = 0.0;   //!< mean number of contacts inside the group (NaN for an empty group)
         std::vector<double> cdf; //!< cumulative distribution of n_c
     };
 

@@ -111,6 +111,7 @@ SnapshotRow LayerAnalysis::compute(const snapshot::Snapshot& snap, const std::st
             r.Zd50 = zr.Zd50;
             r.Zd85 = zr.Zd85;
             r.Z50 = zr.Z50;
+            r.ZinLayer = zr.ZinLayer;
             r.Zcdf = zr.cdf;
         }
     }

@@ -33,6 +33,7 @@ Json rowJson(const LayerRow& r, bool isBed) {
     put(j, "Z_d50", r.Zd50);
     put(j, "Z_d85", r.Zd85);
     put(j, "Z50", r.Z50);
+    put(j, "Z_in_layer", r.ZinLayer);
     if (r.Zcdf) j["Z_cdf"] = *r.Zcdf;
     put(j, "Ms", r.Ms);
     put(j, "Sc", r.Sc);
@@ -120,7 +121,7 @@ std::vector<Column> allColumns() {
     };
     return {{"d_max", f(&LayerRow::dMax)}, {"N_c", f(&LayerRow::Nc)},       {"Z", f(&LayerRow::Z)},
             {"Z_d50", f(&LayerRow::Zd50)},   {"Z_d85", f(&LayerRow::Zd85)},
-            {"Z50", f(&LayerRow::Z50)},      {"d50", bedOnly(&SnapshotRow::d50)},
+            {"Z50", f(&LayerRow::Z50)},      {"Z_in_layer", f(&LayerRow::ZinLayer)},      {"d50", bedOnly(&SnapshotRow::d50)},
             {"d85", bedOnly(&SnapshotRow::d85)}, {"Ms", f(&LayerRow::Ms)},
             {"Sc", f(&LayerRow::Sc)},        {"Si_mean", sl(&SlidingRow::SiMean)},
             {"Si_max", sl(&SlidingRow::SiMax)}, {"N_strong", cnt(&SlidingRow::strong)},

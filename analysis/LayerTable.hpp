@@ -29,7 +29,7 @@ struct LayerRow {
     double zMin = 0.0, zMax = 0.0; //!< group bounds along the layering axis [m]
     std::size_t Np = 0;
     std::optional<double> dMax;  //!< largest grain diameter of the group [m] (empty group: absent)
-    std::optional<double> Nc, Z, Zd50, Zd85, Z50, Ms, Sc, R, BR, K, e, iHyd;
+    std::optional<double> Nc, Z, Zd50, Zd85, Z50, ZinLayer, Ms, Sc, R, BR, K, e, iHyd;
     std::optional<std::vector<double>> Zcdf;
     std::optional<SlidingRow> sliding;
     std::optional<std::array<double, 6>> sigma; //!< xx yy zz xy xz yz [Pa], compression positive

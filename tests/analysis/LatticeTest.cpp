@@ -169,3 +169,22 @@ TEST(Lattice, AnisotropicLoveWeberStress) {
         EXPECT_NEAR(st.getLayer(l).K, (Fx + Fy) / (2 * Fz), 1e-12);
     }
 }
+
+// Reference, the two counting conventions on a simple-cubic lattice (periodic laterally), one lattice
+// plane per slab: each interior particle has 6 contacts with any particle (Z) but only its 4 lateral
+// neighbours in its own slab (Z_in_layer = 4); over the whole window the same plane-to-plane contacts
+// count again except those leaving the window: Z_in_layer(bed) = 4 + 2 (n - 1) / n. Integer counts:
+// exact.
+TEST(Lattice, InLayerCountingConvention) {
+    const auto s = fixtures::makeLattice(Lattice::SC, kN, kNz, kR, true);
+    const ContactNetwork net(s);
+    int n = 0;
+    const auto bins = interiorLayers(s, Lattice::SC, n);
+    CoordinationNumber z;
+    z.compute(net, bins);
+    for (int l = 1; l <= n; ++l) {
+        EXPECT_DOUBLE_EQ(z.getLayer(l).Z, 6.0) << "layer " << l;
+        EXPECT_DOUBLE_EQ(z.getLayer(l).ZinLayer, 4.0) << "layer " << l;
+    }
+    EXPECT_DOUBLE_EQ(z.getBed().ZinLayer, 4.0 + 2.0 * (n - 1) / n);
+}

@@ -89,7 +89,7 @@ TEST(LayerTable, CsvLayout) {
     std::vector<std::string> lines;
     for (std::string line; std::getline(is, line);) lines.push_back(line);
     ASSERT_EQ(lines.size(), 4u);
-    EXPECT_EQ(lines[0].rfind("file,time,layer,z_min,z_max,N_p,d_max,N_c,Z,Z_d50,Z_d85,Z50,d50,d85,sigma_xx", 0), 0u)
+    EXPECT_EQ(lines[0].rfind("file,time,layer,z_min,z_max,N_p,d_max,N_c,Z,Z_d50,Z_d85,Z50,Z_in_layer,d50,d85,sigma_xx", 0), 0u)
         << lines[0];
     EXPECT_EQ(lines[0].find("Ms"), std::string::npos);
     EXPECT_EQ(lines[1].rfind("hand.h5,0,1,1,2,3,1,3.5,", 0), 0u) << lines[1];

@@ -38,7 +38,7 @@ for c in "${cases[@]}"; do
   yade -n -x "$script" --preset test --out "$out/$name" $args > "$log" 2>&1
   rc=$?
   wall=$(( $(date +%s) - t0 ))
-  nsub=$(grep -o 'n_sub [0-9]* DEM steps' "$log" | head -1 | awk '{print $2}')
+  nsub=$(grep -o 'n_sub [0-9]*)' "$log" | tr -d ')' | awk '{print $2}' | sort -n | uniq | paste -sd/ -)
   if [ $rc -eq 0 ]; then
     outcome="ran to the end (exit 0)"
     warn=$(grep -m1 -o 'warning: [^(]*' "$log" | head -1)

@@ -149,8 +149,10 @@ def record(out, run):
                    K_ergun=(sm["flow"] or {}).get("K_ergun"), Z_rest=b["Z_rest"], Ms_onset=b["Ms_onset"],
                    R_onset=b["R_onset"], Z_onset=b["Z_onset"], B_R_onset=b["B_R_onset"], Sc_onset=b["Sc_onset"],
                    onset_stage=sm["onset_stage"], complete=True)
-    else:  # a rest-state-only run: Z at rest from its hydrostatic snapshot's analysis
+    elif state(out, name) == "done":  # a rest-state-only run: Z at rest from its hydrostatic snapshot
         row.update(complete=False, Z_rest=rest_z(d, meta))
+    else:
+        return None  # still running (or killed): not a result yet
     return row
 
 
@@ -166,17 +168,21 @@ def rest_z(d, meta):
 
 
 def spread(rows, key):
-    vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get(key) is not None]
+    vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get("complete") and r.get(key) is not None]
     return (max(vals) - min(vals)) if len(vals) >= 2 else None
 
 
+NUMERIC_LADDERS = ("young", "cells_dmin", "bed size", "young (rest)")
+
+
 def reference_of(rows, ladder):
-    """The stiffest / finest / largest finished run of a ladder (the base counts as its first rung)."""
-    rung = [r for r in rows if r["ladder"] == ladder or (r["name"] == "base" and ladder != "seed")]
-    num = [r for r in rung if isinstance(ladder_value(r, ladder), (int, float))]
-    if not num:
-        return None
-    return max(num, key=lambda r: ladder_value(r, ladder))
+    """The reference of a ladder: its stiffest / finest / largest finished run (the base counts as its
+    first rung); for the seeds and for categorical choices (fluid model, damping, deposition) the base."""
+    base = next((r for r in rows if r["name"] == "base"), None)
+    if ladder not in NUMERIC_LADDERS:
+        return base
+    rung = [r for r in rows if r["ladder"] == ladder or (r["name"] == "base" and ladder != "young (rest)")]
+    return max(rung, key=lambda r: ladder_value(r, ladder)) if rung else None
 
 
 def ladder_value(r, ladder):
@@ -203,13 +209,15 @@ def report(out):
         for k, _, fmt in QUANTITIES:
             v = r.get(k)
             cell = "-" if v is None else fmt % v
-            if v is not None and base and r is not base and base.get(k) is not None and k != "overlap_max_d":
-                cell += " (%+.3g)" % (v - base[k])
+            ref = reference_of(rows, r["ladder"])
+            if v is not None and ref and r is not ref and ref.get(k) is not None and k != "overlap_max_d":
+                cell += " (%+.3g)" % (v - ref[k])
             cells.append(cell)
         lines.append("| %s | %s | %s | %s | %.1f | %.1f | %s |" % (
             r["name"], r["ladder"], ladder_value(r, r["ladder"]), " | ".join(cells), r["cpu_total"] / 60,
             r["wall_total"] / 60, r["steady"]))
-    lines += ["", "Differences in brackets are to the base case. Seed spread (max - min over %d seeds): %s" % (
+    lines += ["", "Differences in brackets are to the ladder's reference: the stiffest / finest / largest run of the "
+              "stiffness, resolution and bed-size ladders, the base case for the seeds and the other choices. Seed spread (max - min over %d seeds): %s" % (
         sum(1 for r in rows if r["ladder"] == "seed"),
         ", ".join("%s %s" % (lab, "-" if spreads[k] is None else fmt % spreads[k]) for k, lab, fmt in QUANTITIES)), ""]
     lines += conclusion(rows, spreads)
@@ -224,7 +232,7 @@ def report(out):
 def conclusion(rows, spreads):
     out = ["Conclusion (cheapest setting within the seed spread of the ladder's reference, per quantity):"]
     for ladder in ("young", "cells_dmin", "bed size", "fluid model", "wet damping", "deposition"):
-        ref = reference_of(rows, ladder) if ladder in ("young", "cells_dmin", "bed size") else None
+        ref = reference_of(rows, ladder) if ladder in NUMERIC_LADDERS else None
         rung = [r for r in rows if r["ladder"] == ladder or r["name"] == "base"]
         if len(rung) < 2:
             out.append("- %s: not run yet" % ladder)
@@ -271,15 +279,16 @@ def figure(out, rows, spreads):
                "wet damping": "<", "deposition": ">", "young (rest)": "x"}
     for ax, (k, lab) in zip(axes.flat, qs):
         for r in rows:
-            if r.get(k) is None or base is None or base.get(k) is None:
+            ref = reference_of(rows, r["ladder"])
+            if r.get(k) is None or ref is None or ref.get(k) is None:
                 continue
-            ax.plot(r["cpu_total"] / 60, abs(r[k] - base[k]) / spreads[k], markers.get(r["ladder"], "o"),
-                    label=r["name"])
-            ax.annotate(r["name"], (r["cpu_total"] / 60, abs(r[k] - base[k]) / spreads[k]), fontsize=6)
+            y = abs(r[k] - ref[k]) / spreads[k]
+            ax.plot(r["cpu_total"] / 60, y, markers.get(r["ladder"], "o"), label=r["name"])
+            ax.annotate(r["name"], (r["cpu_total"] / 60, y), fontsize=6)
         ax.axhline(1.0, color="k", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_xlabel("run time [CPU min, both cores]")
-        ax.set_ylabel("|%s - base| / seed spread" % lab)
+        ax.set_ylabel("|%s - reference| / seed spread" % lab, fontsize=8)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(qs):]:
         ax.axis("off")

@@ -113,12 +113,12 @@ class Geometry:
     h_bed_est: float
 
     @classmethod
-    def of(cls, p, n_grains=None):
+    def of(cls, p):
         curve = sieve_curve(p)
         L = p["lateral_dmax"] * curve.d_max                  # the box does not depend on the lattice
         n_lat = int(math.ceil(L * p["cells_dmin"] / curve.d_min * (1 - 1e-12)))
         dx = L / n_lat                                       # >= cells_dmin cells across d_min
-        h_bed = (n_grains or p["n_grains"]) * curve.mean_volume() / (0.60 * L * L)  # porosity ~0.40
+        h_bed = p["n_grains"] * curve.mean_volume() / (0.60 * L * L)  # porosity ~0.40
         n_pl = int(math.ceil(p["plenum_dmax"] * curve.d_max / dx))
         g = cls(dx=dx, n_lat=n_lat, L=L, z_lo=-n_pl * dx, z_hi=0.0, z_sieve=0.0, cells=0, h_bed_est=h_bed)
         g.set_bed_height(h_bed, p["headroom"])
@@ -238,9 +238,6 @@ class ColumnState:
     @property
     def dt_lbm(self):
         return lbm_time_step(self.params, self.geometry.dx)
-
-    def stage_fractions(self):
-        return self.params["stages"]
 
     def i_o(self, k):
         """Overall gradient of stage k (1-based)."""

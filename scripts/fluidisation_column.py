@@ -138,10 +138,12 @@ PRESETS = {
 }
 
 
-# The parameters that shape the dry, frictional state (--dry-from needs them equal).
+# The parameters that shape the dry, frictional state (--dry-from needs them equal; the DEM step rule is
+# not among them: it changes how the dry state was integrated, not what it is, and a run from a dry state
+# may use another rule in its wet stages, e.g. scripts/bench_coupling.sh --set dem_step=pwave).
 DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "mu", "mu_wall", "deposition_mu",
-            "restitution", "damping", "dem_step", "dem_dt_safety", "seed", "g", "dry_tol", "dry_window",
-            "dry_check_steps", "dry_max_time", "packing")
+            "restitution", "damping", "seed", "g", "dry_tol", "dry_window", "dry_check_steps", "dry_max_time",
+            "packing")
 
 
 # ---- command line -------------------------------------------------------------------------------

@@ -37,29 +37,34 @@ struct Relaxation {
 //! S+_i = w_i [9 (c_i.u)(c_i.F) - 3 u.F] and odd part S-_i = 3 w_i c_i.F (Seta 2013, Eq. 24).
 //! u must be the force-corrected velocity (j + F/2)/rho (Guo et al. 2002, Eq. 21). With
 //! omegaPlus == omegaMinus this is exactly BGK with Guo forcing.
-//! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension).
-template <class T>
+//! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension). Forced = false
+//! compiles the source terms out (a scene without body force; Fx, Fy, Fz are then ignored and taken as 0).
+template <bool Forced = true, class T>
 inline void collisionIncrement(const Relaxation& rel, const std::array<T, d3q19::Q>& f, T rho, T ux, T uy, T uz,
                                Real Fx, Real Fy, Real Fz, std::array<T, d3q19::Q>& delta) {
   using namespace d3q19;
   const T uu = ux * ux + uy * uy + uz * uz;
-  const T uF = ux * Fx + uy * Fy + uz * Fz;
   const Real kp = 1 - 0.5 * rel.omegaPlus, km = 1 - 0.5 * rel.omegaMinus;
+  T uF = uu - uu;
+  if constexpr (Forced) uF = ux * Fx + uy * Fy + uz * Fz;
   {
     const T feq0 = w[0] * rho * (1 - 1.5 * uu);
-    delta[0] = -rel.omegaPlus * (f[0] - feq0) + (kp * w[0] * -3) * uF;
+    delta[0] = -rel.omegaPlus * (f[0] - feq0);
+    if constexpr (Forced) delta[0] += (kp * w[0] * -3) * uF;
   }
 #pragma GCC unroll 9
   for (int i = 1; i < Q; i += 2) {
     const T cu = Real(c[i][0]) * ux + Real(c[i][1]) * uy + Real(c[i][2]) * uz;
-    const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
     const T eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
     const T eqMinus = (w[i] * 3) * rho * cu;
     const T fPlus = 0.5 * (f[i] + f[i + 1]), fMinus = 0.5 * (f[i] - f[i + 1]);
-    const T sPlus = (kp * w[i]) * (9 * cF * cu - 3 * uF);
-    const Real sMinus = km * w[i] * 3 * cF;
-    const T dPlus = -rel.omegaPlus * (fPlus - eqPlus) + sPlus;
-    const T dMinus = -rel.omegaMinus * (fMinus - eqMinus) + sMinus;
+    T dPlus = -rel.omegaPlus * (fPlus - eqPlus);
+    T dMinus = -rel.omegaMinus * (fMinus - eqMinus);
+    if constexpr (Forced) {
+      const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
+      dPlus += (kp * w[i]) * (9 * cF * cu - 3 * uF);
+      dMinus += km * w[i] * 3 * cF;
+    }
     delta[i] = dPlus + dMinus;
     delta[i + 1] = dPlus - dMinus;
   }

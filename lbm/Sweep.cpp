@@ -56,12 +56,22 @@ SweepResult streamCollide(const SweepInput& forced, std::vector<std::vector<Real
       }
       const std::size_t base = g.rowIndex(y, z);
       if (interior) {
-        if (in.psm->rowSolid[row])
-          psmRow(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
-        else
-          fluidRow(in.rel, in.params->bodyForce, rowSrc, buf.data(), nx, 1, nx - 1, res);
-        updateCell(in, 0, y, z, buf.data(), nx, load.data(), res);
-        updateCell(in, nx - 1, y, z, buf.data() + nx - 1, nx, load.data(), res);
+        const Real* F = in.params->bodyForce;
+        const bool forced = F[0] != 0 || F[1] != 0 || F[2] != 0; // else the force terms are compiled out
+        if (in.psm->rowSolid[row]) {
+          if (forced) psmRow<true>(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
+          else psmRow<false>(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
+        } else {
+          if (forced) fluidRow<true>(in.rel, F, rowSrc, buf.data(), nx, 1, nx - 1, res);
+          else fluidRow<false>(in.rel, F, rowSrc, buf.data(), nx, 1, nx - 1, res);
+        }
+        for (int x : {0, nx - 1}) {
+          Pops f;
+          if (gatherRowEdgeCell(in, x, y, z, rowSrc, f))
+            collideCell(in, x, y, z, f, buf.data() + x, nx, load.data(), res);
+          else
+            updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
+        }
       } else {
         for (int x = 0; x < nx; ++x) updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
       }

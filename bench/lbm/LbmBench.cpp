@@ -8,14 +8,22 @@
 // with every sphere moved (all re-sampled), next to one PSM step.
 // Usage: lbm-bench [n (default 200)] [steps (default 20)]. Run it on an idle machine: a build or another
 // run on the same cores lowers every number here (scripts/lbm_throughput.sh checks the load first).
+//        lbm-bench --sweep fluid|psm [n (48)] [steps (4)]: only that case's sweeps on the current threads,
+//        no triad and no timing, for instruction counts that do not depend on the machine's load:
+//        OMP_NUM_THREADS=1 valgrind --tool=callgrind --toggle-collect='lbm::detail::streamCollide*'
+//          build/bin/lbm-bench --sweep fluid 48 4   -> Ir / (48^3 x 5) = instructions per cell update
+//        (valgrind 3.19 runs no AVX-512: count a build configured with -DFLUIDISE_NATIVE=OFF
+//        -DCMAKE_CXX_FLAGS="-march=native -mno-avx512f", or read the AVX-512 loop with objdump/llvm-mca).
 // Last line (machine-readable): mlups_fluid_1t= mlups_fluid_2t= mlups_psm_2t= roofline_mlups_2t=
 // bytes_per_cell= remap_static_ms= step_psm_ms= remap_moving_ms=
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <omp.h>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "Triad.hpp"
@@ -91,9 +99,44 @@ void printCase(const char* name, int threads, const CaseLine& c) {
               threads, c.mlups, c.bytes, c.roof, 100 * c.mlups / c.roof);
 }
 
+
+//! The --sweep mode: steps + 1 sweeps of one case, nothing else.
+int sweepOnly(const std::string& which, int n, int steps) {
+  SolverParams p;
+  p.nx = p.ny = p.nz = n;
+  p.tau = 0.8;
+  LbmSolver s(p);
+  if (which == "psm") {
+    const Bed bed = fccBed(n, 8.0);
+    s.initialiseEquilibrium(1.0, Vec3(0, 0, 0.001));
+    s.setParticles(bed.radius.size(), bed.pos.data(), bed.vel.data(), nullptr, bed.radius.data());
+  } else if (which == "fluid") {
+    s.initialiseEquilibrium(1.0, Vec3(0.01, 0.005, 0));
+  } else {
+    std::fprintf(stderr, "lbm-bench --sweep: case must be fluid or psm\n");
+    return 2;
+  }
+  s.run(steps + 1);
+  // FNV-1a over the bytes of the populations and forces: equal checksums = bit-identical results (to
+  // check that a kernel change altered no arithmetic).
+  std::uint64_t h = 1469598103934665603ull;
+  auto hash = [&h](const void* data, std::size_t bytes) {
+    const unsigned char* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < bytes; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  hash(s.populations().data(), s.populations().size() * sizeof(Real));
+  hash(s.particleForces().data(), s.particleForces().size() * sizeof(Real));
+  hash(s.particleTorques().data(), s.particleTorques().size() * sizeof(Real));
+  std::printf("%s: %d^3 cells, %d sweeps, max |u| %.6e, checksum %016llx\n", which.c_str(), n, steps + 1,
+              s.maxVelocity(), static_cast<unsigned long long>(h));
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--sweep")
+    return sweepOnly(argv[2], argc > 3 ? std::atoi(argv[3]) : 48, argc > 4 ? std::atoi(argv[4]) : 4);
   const int n = argc > 1 ? std::atoi(argv[1]) : 200;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
   const std::size_t triadN = (std::size_t(1) << 30) / 8 / 3 * 3 / 2; // 3 arrays, 1.5 GiB in total

@@ -96,6 +96,45 @@ inline void leverArm(const SweepInput& in, const Real xc[3], const Real* X, Real
   }
 }
 
+//! Surface velocity v_p = V + W x r of particle pid at the cell centre xc, with the lever arm
+//! r = xc - X (minimum image); both zero for a fixed solid (pid < 0).
+inline void surfaceVelocity(const SweepInput& in, const Real xc[3], std::int32_t pid, Real r[3], Real v[3]) {
+  r[0] = r[1] = r[2] = v[0] = v[1] = v[2] = 0;
+  if (pid < 0) return;
+  const ParticleSet& ps = *in.particles;
+  leverArm(in, xc, &ps.pos[3 * pid], r);
+  const Real* V = &ps.vel[3 * pid];
+  const Real* W = &ps.angVel[3 * pid];
+  v[0] = V[0] + W[1] * r[2] - W[2] * r[1];
+  v[1] = V[1] + W[2] * r[0] - W[0] * r[2];
+  v[2] = V[2] + W[0] * r[1] - W[1] * r[0];
+}
+
+//! Momentum sum_i Omega_i c_i of an increment (T: Real or a SIMD vector).
+template <class T> inline void momentumOfIncrement(const std::array<T, Q>& om, T& mx, T& my, T& mz) {
+  mx = my = mz = om[0] - om[0];
+#pragma GCC unroll 19
+  for (int i = 1; i < Q; ++i) {
+    if (c[i][0]) mx += c[i][0] > 0 ? om[i] : -om[i];
+    if (c[i][1]) my += c[i][1] > 0 ? om[i] : -om[i];
+    if (c[i][2]) mz += c[i][2] > 0 ? om[i] : -om[i];
+  }
+}
+
+//! Adds the force (Fx, Fy, Fz) of one slot to its particle's load (or the fixed solid's, pid < 0), and
+//! the torque r x F (r = x_cell - X) if params.computeTorque.
+inline void addSlotLoad(const SweepInput& in, std::int32_t pid, Real Fx, Real Fy, Real Fz, const Real r[3], Real* load) {
+  Real* L = load + 6 * (pid >= 0 ? std::size_t(pid) : in.particles->size());
+  L[0] += Fx;
+  L[1] += Fy;
+  L[2] += Fz;
+  if (in.params->computeTorque && pid >= 0) { // T = (x_cell - X) x F
+    L[3] += r[1] * Fz - r[2] * Fy;
+    L[4] += r[2] * Fx - r[0] * Fz;
+    L[5] += r[0] * Fy - r[1] * Fx;
+  }
+}
+
 //! Collision of one cell (PSM or not) from its streamed populations f; writes the 19 results to
 //! out[i * stride] and adds the momentum exchange of its slots to load.
 inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f, Real* out, std::size_t stride,
@@ -127,43 +166,58 @@ inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f
   for (int i = 0; i < Q; ++i) acc[i] = f[i] + fluid * delta[i];
   equilibria(rho, ux, uy, uz, feqU);
   const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
-  const std::size_t np = in.particles->size();
   for (int k = 0; k < nOver; ++k) {
     const std::int32_t pid = psm.pid[k * N + n];
     const Real Bk = psm.B[k * N + n] * scale;
-    Real v[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-    if (pid >= 0) { // surface velocity v_p = V + W x (x_cell - X)
-      const ParticleSet& ps = *in.particles;
-      leverArm(in, xc, &ps.pos[3 * pid], r);
-      const Real* V = &ps.vel[3 * pid];
-      const Real* W = &ps.angVel[3 * pid];
-      v[0] = V[0] + W[1] * r[2] - W[2] * r[1];
-      v[1] = V[1] + W[2] * r[0] - W[0] * r[2];
-      v[2] = V[2] + W[0] * r[1] - W[1] * r[0];
-    }
+    Real v[3], r[3];
+    surfaceVelocity(in, xc, pid, r, v);
     solidOperator(prm.solidOperator, f, feqU, rho, v[0], v[1], v[2], in.rel.omegaPlus, omS);
-    Real mx = 0, my = 0, mz = 0; // sum_i Omega^s_i c_i
+    Real mx, my, mz; // sum_i Omega^s_i c_i
+    momentumOfIncrement(omS, mx, my, mz);
 #pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) {
-      acc[i] += Bk * omS[i];
-      mx += omS[i] * c[i][0];
-      my += omS[i] * c[i][1];
-      mz += omS[i] * c[i][2];
-    }
+    for (int i = 0; i < Q; ++i) acc[i] += Bk * omS[i];
     // Force on the solid: minus the momentum the solid operator gives the fluid (DESIGN.md; walberla PSMSweep).
-    const Real Fx = -Bk * mx, Fy = -Bk * my, Fz = -Bk * mz;
-    Real* L = load + 6 * (pid >= 0 ? std::size_t(pid) : np);
-    L[0] += Fx;
-    L[1] += Fy;
-    L[2] += Fz;
-    if (prm.computeTorque && pid >= 0) { // T = (x_cell - X) x F
-      L[3] += r[1] * Fz - r[2] * Fy;
-      L[4] += r[2] * Fx - r[0] * Fz;
-      L[5] += r[0] * Fy - r[1] * Fx;
-    }
+    addSlotLoad(in, pid, -Bk * mx, -Bk * my, -Bk * mz, r, load);
   }
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) out[i * stride] = acc[i];
+}
+
+//! Pull of cell x of a row whose y and z neighbours all exist (rowSrc[i] is the source row of direction i
+//! shifted by -c_ix, as in the row kernels), so that only an x face can be crossed: periodic x wraps, a wall
+//! or velocity face is the (moving) bounce-back of gatherCell(). Returns false, with f unset, for pressure
+//! faces on x: the caller takes gatherCell().
+inline bool gatherRowEdgeCell(const SweepInput& in, int x, int y, int z, const Real* const* rowSrc, Pops& f) {
+  const Grid& g = *in.grid;
+  const int nx = g.nx;
+  const bool periodic = in.periodic[0];
+  const FaceBoundary& lo = in.params->faces[0];
+  const FaceBoundary& hi = in.params->faces[1];
+  if (!periodic && (lo.kind == BoundaryKind::Pressure || hi.kind == BoundaryKind::Pressure)) return false;
+  const std::size_t N = g.cells(), n = g.index(x, y, z);
+  bool haveCell = false;
+  Real rhoC = 1, uC[3];
+  for (int i = 0; i < Q; ++i) {
+    const int xs = x - c[i][0];
+    if (xs >= 0 && xs < nx) {
+      f[i] = rowSrc[i][x];
+    } else if (periodic) {
+      f[i] = rowSrc[i][x + (xs < 0 ? nx : -nx)];
+    } else {
+      const FaceBoundary& fb = xs < 0 ? lo : hi;
+      const Real fOpp = in.src[std::size_t(d3q19::opp(i)) * N + n];
+      if (fb.velocity[0] == 0 && fb.velocity[1] == 0 && fb.velocity[2] == 0) {
+        f[i] = fOpp; // bounceBack() at rest adds 2 w_i rho c_i.0 / cs^2 = 0
+        continue;
+      }
+      if (!haveCell) { // post-collision density of the boundary cell itself, as in gatherCell()
+        postMoments(in.src, N, n, rhoC, uC);
+        haveCell = true;
+      }
+      f[i] = bounceBack(i, fOpp, rhoC, fb.velocity);
+    }
+  }
+  return true;
 }
 
 //! Full update of one cell with the boundary-aware gather.

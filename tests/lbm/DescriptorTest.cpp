@@ -76,6 +76,27 @@ TEST(Collision, ConservesMassAndAddsBodyForceMomentum) {
   }
 }
 
+TEST(Collision, UnforcedIncrementIsTheForcedOneAtZeroForce) {
+  // collisionIncrement<false> compiles the Guo source out; with F = 0 the forced one adds exact zeros.
+  // Reference: the forced increment. Tolerance 1e-15 of the largest increment: round-off only (the
+  // compiler may fuse a product with a different addend into one FMA when the zero term is absent,
+  // measured differences 1 ulp).
+  Pops f;
+  equilibria(0.99, -0.02, 0.04, 0.01, f);
+  for (int i = 0; i < Q; ++i) f[i] *= 1 + 0.02 * std::cos(0.9 * i);
+  for (CollisionModel m : {CollisionModel::BGK, CollisionModel::TRT}) {
+    const Relaxation rel = Relaxation::make(m, 0.56, 3.0 / 16);
+    Real rho, jx, jy, jz;
+    moments(f, rho, jx, jy, jz);
+    Pops forced, unforced;
+    collisionIncrement(rel, f, rho, jx / rho, jy / rho, jz / rho, 0.0, 0.0, 0.0, forced);
+    collisionIncrement<false>(rel, f, rho, jx / rho, jy / rho, jz / rho, 0.0, 0.0, 0.0, unforced);
+    Real scale = 0;
+    for (int i = 0; i < Q; ++i) scale = std::max(scale, std::abs(forced[i]));
+    for (int i = 0; i < Q; ++i) EXPECT_NEAR(forced[i], unforced[i], 1e-15 * scale) << i;
+  }
+}
+
 TEST(Collision, TrtRatesFollowMagicParameter) {
   // Lambda = (1/w+ - 1/2)(1/w- - 1/2) (Ginzburg et al. 2008); BGK has w- = w+.
   const Relaxation trt = Relaxation::make(CollisionModel::TRT, 0.56, 3.0 / 16);

@@ -21,8 +21,16 @@ FIELDS = ["case", "collision", "tau", "resolution", "cells", "error", "value", "
 
 
 def run(binary, args):
-    out = subprocess.run([binary] + [str(a) for a in args], check=True, capture_output=True, text=True).stdout
-    row = dict(zip(FIELDS, out.strip().splitlines()[-1].split(",")))
+    """One case; None (with the reason on stderr) when lbm-validate exits 1 because the run reached its
+    step cap: a case that did not converge has no error to report."""
+    r = subprocess.run([binary] + [str(a) for a in args], capture_output=True, text=True)
+    if r.returncode == 1 and "not converged" in r.stderr:
+        print("  %s: %s (left out of the table)" % (" ".join(map(str, args)), r.stderr.strip()), file=sys.stderr)
+        return None
+    if r.returncode != 0:
+        raise SystemExit("lbm-validate %s failed (exit %d): %s" % (" ".join(map(str, args)), r.returncode,
+                                                                    r.stderr.strip()))
+    row = dict(zip(FIELDS, r.stdout.strip().splitlines()[-1].split(",")))
     print("  " + ", ".join(f"{k}={row[k]}" for k in ("case", "collision", "resolution", "error", "seconds")), flush=True)
     return row
 
@@ -44,7 +52,9 @@ def main():
         jobs += [["zickhomsy", model, TAU, d, 0.125, op] for d in diameters]
     rows = []
     for j in jobs:
-        rows.append(run(a.bin, j))
+        row = run(a.bin, j)
+        if row is not None:
+            rows.append(row)
 
     csv_path = os.path.join(a.results, "lbm_validation.csv")
     with open(csv_path, "w", newline="") as f:

@@ -1,0 +1,109 @@
+# SPDX-License-Identifier: MIT
+"""Why a column's Z at rest and its sliding fraction differ from the paper's: the counting conventions,
+the rattlers, the deposition's equilibrium and the sliding tolerance, measured on a finished column run.
+
+usage: /usr/bin/python3 scripts/column_diagnosis.py RUN_DIR [RUN_DIR ...] [-o OUT.md]
+
+For each run (its hydrostatic snapshot and its onset state, the layers of its analysis plan):
+- Z (contacts with any particle, the analysis's convention) and Z_in_layer (contacts with particles of
+  the same layer only), per layer, next to the paper's 4.811 (top) to 5.405 (bottom) at rest;
+- the share of rattlers (n_c <= 1) and Z over the other grains (a frictionless deposition of stiff
+  spheres is isostatic, Z = 6 on its non-rattlers);
+- whether the dry deposition reached its equilibrium tolerance;
+- the sliding fraction Sc at the onset state for sliding tolerances 1e-3 (the default), 1e-2, 5e-2 and
+  0.1 (Si >= 1 - tol counts as sliding), next to the paper's <= 0.10.
+Prints Markdown (and writes it with -o, atomically).
+"""
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOLERANCES = (1e-3, 1e-2, 5e-2, 0.1)
+
+
+def cli():
+    return os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+
+
+def analyse(snaps, plan, reference, extra):
+    r = subprocess.run([cli(), "analyse", *snaps, "--reference", reference, "--layers", str(plan["layers"]),
+                        "--exclude-bottom", repr(plan["boundary"]), "--format", "json", *extra],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit("fluidise analyse failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
+    return json.loads(r.stdout)["snapshots"]
+
+
+def rattlers(row):
+    """(share of grains with n_c <= 1, mean n_c of the others) from the group's Z_cdf."""
+    cdf = row["Z_cdf"]
+    pdf = [cdf[0]] + [cdf[k] - cdf[k - 1] for k in range(1, len(cdf))]
+    share = cdf[1] if len(cdf) > 1 else cdf[0]
+    z = sum(k * pdf[k] for k in range(2, len(pdf))) / (1 - share) if share < 1 else float("nan")
+    return share, z
+
+
+def diagnose(run):
+    with open(os.path.join(run, "checkpoint", "meta.json")) as f:
+        meta = json.load(f)
+    with open(os.path.join(run, "summary.json")) as f:
+        sm = json.load(f)
+    plan = meta["bed"]["plan"]
+    snaps = meta["snapshots"]
+    k_on = next(k for k, r in enumerate(meta["rows"]) if r["stage"] == sm["onset_stage"])
+    rest = analyse([snaps[0]], plan, snaps[0], ["--metrics", "z,ms"])[0]
+    lines = ["### %s (E = %.3g Pa, %d grains, %s)" % (os.path.basename(os.path.normpath(run)), meta["params"]["young"],
+                                                    len(meta["ids"]), plan and "%d layers of %.2f mm" % (
+                                                        plan["layers"], plan["thickness"] * 1e3)),
+             "", "dry equilibria: " + "; ".join("%s %s (unbalanced %.2g after %.3g s)" % (
+                 d["stage"], "reached" if d["reached"] else "NOT reached", d["unbalanced"], d["time"]) for d in meta["dry"]),
+             "", "| at rest | Z (any particle) | Z_in_layer (same layer) | rattlers n_c <= 1 | Z of the others |",
+             "|---|---|---|---|---|"]
+    for row in rest["layers"] + [rest["bed"]]:
+        share, z = rattlers(row)
+        lines.append("| %s | %.3f | %.3f | %.3f | %.3f |" % ("layer %d" % row["layer"] if "layer" in row else "bed",
+                                                           row["Z"], row["Z_in_layer"], share, z))
+    lines += ["", "paper at rest: Z 4.811 (top) to 5.405 (bottom)", "",
+              "| onset state %s (i_o %.3f): slide tolerance | %s |" % (sm["onset_stage"], meta["rows"][k_on]["i_o_target"],
+                                                                       " | ".join("%g" % t for t in TOLERANCES)),
+              "|---|" + "---|" * len(TOLERANCES)]
+    sc = {}
+    for t in TOLERANCES:
+        on = analyse([snaps[k_on]], plan, snaps[0], ["--metrics", "z,si,r", "--slide-tol", repr(t)])[0]
+        sc[t] = on
+    for g in range(len(sc[TOLERANCES[0]]["layers"])):
+        lines.append("| Sc layer %d | %s |" % (g + 1, " | ".join("%.3f" % sc[t]["layers"][g]["Sc"] for t in TOLERANCES)))
+    lines.append("| Sc bed | %s |" % " | ".join("%.3f" % sc[t]["bed"]["Sc"] for t in TOLERANCES))
+    lines.append("| R bed | %s |" % " | ".join("%.3f" % sc[t]["bed"]["R"] for t in TOLERANCES))
+    lines += ["", "paper: sliding <= 0.10 for i_hyd <= 1, R = 1 at onset", ""]
+    return lines
+
+
+def main(argv):
+    out = None
+    runs = []
+    it = iter(argv)
+    for a in it:
+        if a == "-o":
+            out = next(it)
+        elif a in ("-h", "--help"):
+            print(__doc__)
+            return 0
+        else:
+            runs.append(a)
+    if not runs:
+        print(__doc__, file=sys.stderr)
+        return 2
+    text = "\n".join(line for r in runs for line in diagnose(r)) + "\n"
+    print(text)
+    if out:
+        with open(out + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(out + ".tmp", out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,342 @@
+# SPDX-License-Identifier: MIT
+"""The DEM on YADE's own MPI engine (``yade.mpy``), the lattice on the master rank.
+
+Launch: ``mpiexec -n N yade -n -x script.py`` with N >= 2. Every rank runs the script; the workers
+(ranks 1..N-1) call :func:`serve` right after their imports and from then on only execute what the
+master (rank 0) sends them through mpy's command loop (``mpy.mpirun``, ``mpy.mergeScene`` and the
+worker functions of this module). The master builds the scene as in a serial run, gives each grain to a
+worker (:func:`distribute`, ``Body.subdomain``) and couples the fluid with :class:`MpiPsmEngine`,
+a :class:`fluidise.yade.PsmEngine` whose DEM runs under ``mpy.mpirun``. The Coupler knows no MPI and
+no YADE: it gets and returns the same arrays as in the serial engine.
+
+The exchange, once per LBM step, inside YADE's engine loop (the engine's PyRunner, every n_sub DEM
+steps, just before NewtonIntegrator, on every rank at the same iteration): each worker packs the
+(position, velocity, angular velocity) of the coupled grains it owns into one float64 buffer, the
+master receives them with one ``MPI_Gatherv`` on mpy's communicator, runs the Coupler, and returns
+(force, torque) with one ``MPI_Scatterv``; the workers set them with ``O.forces.setPermF/setPermT``, so
+they hold for exactly the next n_sub DEM steps, as in the serial engine. Buffer collectives of mpi4py
+rather than ``mpy.sendCommand`` (a pickled command string executed by the worker, then a pickled reply):
+sendCommand only reaches workers that wait in mpy's command loop, i.e. between ``mpirun`` calls, and
+measured here it costs ~1 ms per round trip plus pickling, against ~0.1 ms for the Gatherv+Scatterv
+of 600 grains (``tests/mpi/bench_exchange.py``). sendCommand is used for what happens once per chunk
+of LBM steps: the grains' states for the steady-state test, the DEM step of the current contacts.
+
+Between ``mpirun`` calls the master holds only the walls (mpy erases the workers' bodies on the
+master); :meth:`MpiPsmEngine.merge` brings the whole scene back (``mpy.mergeScene``) for a snapshot or a
+checkpoint, and the next ``advance`` splits it again (each worker keeps its grains and their loads).
+"""
+import builtins
+import os
+import sys
+import time
+
+import numpy as np
+
+from yade import mpy
+
+from .dem_step import stable_step
+from .yade import PsmEngine
+
+MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
+comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split once, the same ranks)
+rank = mpy.rank
+size = mpy.numThreads
+_STATE, _LOAD = 9, 6         # doubles per grain: pos, vel, angVel; force, torque
+
+
+class MpiError(RuntimeError):
+    """A distributed run that cannot start (too few ranks, a worker that failed)."""
+
+
+# ---- life cycle ---------------------------------------------------------------------------------
+def serve():
+    """On a worker: execute the master's commands until it sends "exit", then finalize and exit 0.
+    A failing command aborts the whole job (MPI_Abort) with the worker's message on stderr."""
+    if rank == 0:
+        raise MpiError("serve() is for the workers (ranks >= 1)")
+    mpy.TIMEOUT = 0          # no self-kill while the master runs the lattice or writes files
+    try:
+        mpy.spawnedProcessWaitCommand()
+    except BaseException as e:  # noqa: BLE001 - any failure must stop every rank
+        print("[mpi] worker %d failed: %s: %s" % (rank, type(e).__name__, e), file=sys.stderr, flush=True)
+        comm.Abort(1)
+    finish(0)
+
+
+def start():
+    """On the master: check that there are workers and let mpy's mpirun/mergeScene drive them."""
+    if rank != 0:
+        raise MpiError("start() is for the master (rank 0)")
+    if size < 2:
+        raise MpiError("--mpi needs at least 2 MPI ranks (mpiexec -n N yade -n -x ..., N >= 2: the master "
+                       "runs the lattice, N - 1 workers the DEM); this process has %d" % size)
+    mpy.waitingCommands = True   # mpirun and mergeScene now send their command to the workers first
+    mpy.TIMEOUT = 0
+
+
+def finish(code):
+    """Leave: the master tells the workers to exit; every rank finalizes MPI and exits with ``code``."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if rank == 0 and size > 1:
+        mpy.sendCommand("slaves", "exit", wait=False)
+    MPI.Finalize()
+    os._exit(code)
+
+
+def abort(code, message=None):
+    """Stop every rank now (a failure on the master while the workers wait inside the engine loop)."""
+    if message:
+        print(message, file=sys.stderr, flush=True)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    comm.Abort(code)
+
+
+def is_split(O):
+    """True while the grains live on the workers (between mpirun calls without a merge)."""
+    return bool(getattr(O, "splitted", False))
+
+
+def distribute(O, ids, workers=None):
+    """Give each grain of ``ids`` to a worker (``Body.subdomain`` 1..workers): equal counts in slabs
+    along the longest extent of the grain centres (few grains on slab faces: few mirror bodies). The
+    other bodies (walls) stay on the master (subdomain 0). Labels the scene's InsertionSortCollider
+    "collider": mpy calls it by that name, and without it the split silently loses every contact with
+    the master's bodies (the walls). Returns the number of grains per worker."""
+    workers = workers or size - 1
+    for e in O.engines:  # mpy's parallelCollide calls the engine labelled "collider" (a stale default otherwise)
+        if type(e).__name__ == "InsertionSortCollider":
+            e.label = "collider"
+            builtins.collider = e
+    pos = np.array([[O.bodies[i].state.pos[k] for k in range(3)] for i in ids])
+    axis = int(np.argmax(pos.max(axis=0) - pos.min(axis=0)))
+    order = np.argsort(pos[:, axis], kind="stable")
+    for part, chunk in enumerate(np.array_split(order, workers)):
+        for k in chunk:
+            O.bodies[ids[k]].subdomain = part + 1
+    return [len(c) for c in np.array_split(order, workers)]
+
+
+def strip_subdomains(O):
+    """Erase mpy's subdomain bodies from a scene loaded from a save made after a merge (a checkpoint),
+    so that it can be split again or run serially. Returns how many were erased."""
+    gone = [b.id for b in O.bodies if b is not None and getattr(b, "isSubdomain", False)]
+    for i in gone:
+        O.bodies.erase(i)
+    for b in O.bodies:
+        if b is not None:
+            b.subdomain = 0
+    return len(gone)
+
+
+# ---- the master's engine ------------------------------------------------------------------------
+class MpiPsmEngine(PsmEngine):
+    """A PsmEngine whose grains live on mpy's workers. Build it (and distribute the grains) while the
+    master still holds the whole scene; the parameters are PsmEngine's. ``advance(n)`` runs n LBM
+    steps under ``mpy.mpirun``; ``merge()`` brings the scene back for snapshots and checkpoints."""
+
+    def __init__(self, O, *args, **kw):
+        super().__init__(O, *args, **kw)
+        self._index = {b: k for k, b in enumerate(self.ids)}
+        self._layout = None          # (counts per rank, engine index of each received grain)
+        self.timings.update(mpi_gather=0.0, mpi_scatter=0.0)
+        mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].register_worker(%r, %r, %r)"
+                        % (self.name, self.ids, self.torque), wait=True)
+
+    def runner(self, dt_dem=None):
+        r = super().runner(dt_dem)
+        self._sync_runner()
+        return r
+
+    def set_dem_step(self, dt_dem):
+        n_old = self.n_sub
+        n = super().set_dem_step(dt_dem)
+        if n != n_old:
+            self._sync_runner()
+        return n
+
+    def _sync_runner(self):
+        """The workers' copy of the runner and O.dt follow the master's (mpy sends the scene to the
+        workers only at the first split)."""
+        if getattr(self.O, "splittedOnce", False):
+            r = self._runner
+            mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].set_runner(%r, %d, %d, %r)"
+                            % (r.label, r.iterPeriod, r.iterLast, self.O.dt), wait=True)
+
+    def advance(self, lbm_steps=1):
+        if self.n_sub is None:
+            raise RuntimeError("MpiPsmEngine.advance: attach() first")
+        mpy.mpirun(lbm_steps * self.n_sub)
+
+    def merge(self):
+        """The whole scene on the master (bodies, states, interactions) until the next advance."""
+        if is_split(self.O):
+            mpy.mergeScene()
+        self._states = [self.O.bodies[i].state for i in self.ids]
+
+    def gather(self):
+        if not is_split(self.O):
+            self._states = [self.O.bodies[i].state for i in self.ids]
+            return super().gather()
+        parts = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_states()", wait=True)
+        return self._unpack([np.asarray(a, dtype=float) for _, a in parts],
+                            [np.asarray(ids, dtype=np.int64) for ids, _ in parts])
+
+    def _unpack(self, bufs, ids_of):
+        n = len(self.ids)
+        out = np.empty((n, _STATE))
+        for ids, buf in zip(ids_of, bufs):
+            out[[self._index[i] for i in ids.tolist()]] = buf.reshape(-1, _STATE)
+        return out[:, 0:3], out[:, 3:6], out[:, 6:9]
+
+    def exchange(self, lbm_steps=1):
+        if not is_split(self.O):   # the master holds the scene (before the first split, after a merge)
+            self._states = [self.O.bodies[i].state for i in self.ids]
+            return super().exchange(lbm_steps)
+        t0 = time.perf_counter()
+        if self._layout is None:
+            owned = comm.gather(None, root=0)
+            counts = np.array([len(o) if o else 0 for o in owned])
+            where = np.array([self._index[i] for o in owned[1:] for i in o], dtype=np.int64)
+            if len(where) != len(self.ids) or len(set(where.tolist())) != len(self.ids):
+                raise MpiError("the workers own %d of the %d coupled grains" % (len(set(where.tolist())),
+                                                                                 len(self.ids)))
+            self._layout = (counts, where, np.concatenate([[0], np.cumsum(counts)[:-1]]))
+        counts, where, displs = self._layout
+        recv = np.empty(len(self.ids) * _STATE)
+        comm.Gatherv(np.empty(0), [recv, counts * _STATE, displs * _STATE, MPI.DOUBLE], root=0)
+        s = np.empty((len(self.ids), _STATE))
+        s[where] = recv.reshape(-1, _STATE)
+        pos, vel, ang = s[:, 0:3], s[:, 3:6], s[:, 6:9]
+        if self._seepage is not None and self._seepage[2] is None:
+            self._apply_seepage(pos)
+        t1 = time.perf_counter()
+        self.coupler.step(np.ascontiguousarray(pos), np.ascontiguousarray(vel), np.ascontiguousarray(ang),
+                          self.radius, lbm_steps)
+        t2 = time.perf_counter()
+        loads = np.zeros((len(self.ids), _LOAD))
+        loads[:, 0:3] = self.coupler.forces()
+        if self.torque:
+            loads[:, 3:6] = self.coupler.torques()
+        comm.Scatterv([np.ascontiguousarray(loads[where]).ravel(), counts * _LOAD, displs * _LOAD, MPI.DOUBLE],
+                      np.empty(0), root=0)
+        t3 = time.perf_counter()
+        tm = self.timings
+        tm["gather"] += t1 - t0
+        tm["coupler"] += t2 - t1
+        tm["scatter"] += t3 - t2
+        tm["exchanges"] += 1
+
+    def stable_step(self, young, poisson, v_design):
+        """The workers' DEM step of their grains' current contacts (min over workers; fluidise.dem_step)."""
+        r = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_contacts(%r, %r, %r)"
+                            % (young, poisson, v_design), wait=True)
+        return min(dt for dt, _ in r)
+
+    def overlaps(self):
+        """overlap / d of every real contact (each once), gathered from the workers."""
+        r = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_contacts(1.0, 0.0, 0.0)", wait=True)
+        return np.concatenate([np.asarray(ov, dtype=float) for _, ov in r]) if r else np.zeros(0)
+
+
+# ---- the workers' side (called from the engine loop and from mpy's command loop) -----------------
+class _Worker:
+    def __init__(self, ids, torque):
+        self.ids = list(ids)
+        self.torque = torque
+        self.owned = None
+        self.states = None
+
+    def own(self):
+        """The coupled grains this rank owns (fixed once split: mpy does not reallocate here)."""
+        from yade import O
+        if self.owned is None:
+            self.owned = [i for i in self.ids if O.bodies[i] is not None and O.bodies[i].subdomain == rank]
+            self.states = [O.bodies[i].state for i in self.owned]
+        return self.owned
+
+    def pack(self):
+        st = self.states
+        n = len(st)
+        return np.fromiter((c for s in st for v in (s.pos, s.vel, s.angVel) for c in (v[0], v[1], v[2])),
+                           float, _STATE * n)
+
+    def exchange(self):
+        from yade import O
+        first = self.owned is None
+        owned = self.own()
+        if first:
+            comm.gather(owned, root=0)
+        comm.Gatherv(self.pack(), None, root=0)
+        loads = np.empty(len(owned) * _LOAD)
+        comm.Scatterv(None, loads, root=0)
+        loads = loads.reshape(-1, _LOAD).tolist()
+        setF, setT = O.forces.setPermF, O.forces.setPermT
+        for i, l in zip(owned, loads):
+            setF(i, l[0:3])
+        if self.torque:
+            for i, l in zip(owned, loads):
+                setT(i, l[3:6])
+
+
+_worker = None
+
+
+def register_worker(name, ids, torque):
+    """The worker's twin of the master's engine, under the name its PyRunner command calls."""
+    global _worker
+    _worker = _Worker(ids, torque)
+    setattr(builtins, name, _worker)
+    return rank
+
+
+def set_runner(label, period, last, dt):
+    from yade import O
+    for e in O.engines:
+        if e.label == label:
+            e.iterPeriod, e.iterLast = period, last
+    O.dt = dt
+    return rank
+
+
+def local_states():
+    """(ids, flat pos/vel/angVel) of the grains this worker owns."""
+    ids = _worker.own()
+    return ids, _worker.pack()
+
+
+def local_contacts(young, poisson, v_design):
+    """(stable DEM step of the owned grains, overlap / d of the contacts this worker counts): every
+    real contact with an owned grain enters the step (its stiffness acts on that grain); for the
+    overlaps a contact is counted by the owner of its lower grain id (walls are no grains)."""
+    from yade import O
+    ids = _worker.own()
+    index = {b: k for k, b in enumerate(ids)}
+    grains = set(_worker.ids)
+    i, j, nrm, kn, ks, ov = [], [], [], [], [], []
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        a, b = index.get(it.id1, -1), index.get(it.id2, -1)
+        if a < 0 and b < 0:
+            continue
+        n = it.geom.normal
+        i.append(a)
+        j.append(b)
+        nrm.append((n[0], n[1], n[2]))
+        kn.append(it.phys.kn)
+        ks.append(it.phys.ks)
+        pair = [x for x in (it.id1, it.id2) if x in grains]
+        if min(pair) in index:
+            d = sum(O.bodies[x].shape.radius for x in pair)
+            if len(pair) == 1:
+                d *= 2.0  # a wall contact: the grain's diameter
+            ov.append(it.geom.penetrationDepth / d)
+    bodies = [O.bodies[b] for b in ids]
+    mass = np.array([b.state.mass for b in bodies])
+    inertia = np.array([b.state.inertia[0] for b in bodies])
+    radius = np.array([b.shape.radius for b in bodies])
+    contacts = dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks))
+    dt = stable_step(mass, inertia, radius, contacts, young, poisson, v_design) if ids else float("inf")
+    return dt, ov

@@ -3,8 +3,8 @@
 
 Input: the ``fluidise analyse --critical`` JSON of the series (hydrostatic snapshot first) and the run's
 metadata (stage rows with i_o and discharge velocity, Terzaghi's i_cr, porosity). Usable on its own:
-``/usr/bin/python3 -m fluidise.column_report RUN_DIR`` redraws the figures from RUN_DIR/series.json and
-RUN_DIR/checkpoint/meta.json.
+``/usr/bin/python3 -m fluidise.column_report RUN_DIR [--force-chains]`` redraws the figures (or only the
+force chains) from RUN_DIR/series.json and RUN_DIR/checkpoint/meta.json.
 """
 import json
 import os
@@ -348,11 +348,28 @@ def force_chains(out, series, meta, cli=None):
     return pngs + [both]
 
 
+def force_chains_apart(out, cli=None):
+    """force_chains() in a separate /usr/bin/python3 process (VTK's readers stay out of the caller's
+    process, e.g. YADE's, which links its own VTK), from out/series.json and out/checkpoint/meta.json.
+    Returns None, or the reason the pictures could not be drawn (a warning: the run's results stand)."""
+    import subprocess
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([os.path.dirname(os.path.dirname(os.path.abspath(__file__)))] +
+                                        ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+    if cli:
+        env["FLUIDISE_CLI"] = cli
+    r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.column_report", out, "--force-chains"], env=env,
+                       capture_output=True, text=True)
+    return None if r.returncode == 0 else (r.stderr.strip().splitlines() or ["exit %d" % r.returncode])[-1]
+
+
 def write(out, series, meta, paper, cli=None):
-    """Figures into out/figures (and the ParaView files in out/vtk), summary.json and summary.txt into
-    out (atomically)."""
+    """Figures into out/figures (and the ParaView files in out/vtk, the force chains drawn in a process of
+    their own), summary.json and summary.txt into out (atomically)."""
     figures(series, meta, os.path.join(out, "figures"))
-    force_chains(out, series, meta, cli=cli)
+    failed = force_chains_apart(out, cli=cli)
+    if failed:
+        sys.stderr.write("[column] warning: the force-chain pictures were not drawn: %s\n" % failed)
     sm = summary(series, meta, paper)
     with open(os.path.join(out, "summary.json.tmp"), "w") as f:
         json.dump(sm, f, indent=1)
@@ -371,4 +388,7 @@ if __name__ == "__main__":
         ser = json.load(f)
     with open(os.path.join(run_dir, "checkpoint", "meta.json")) as f:
         met = json.load(f)
-    write(run_dir, ser, met, met.get("paper") or {})
+    if "--force-chains" in sys.argv[2:]:
+        force_chains(run_dir, ser, met)
+    else:
+        write(run_dir, ser, met, met.get("paper") or {})

@@ -4,6 +4,7 @@
 usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|test] [--out DIR] [--yes]
            [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
            [--stop-after K] [--resume DIR] [--dry-from RUN_DIR] [--fields]
+       mpiexec -n N yade -n -x scripts/fluidisation_column.py --mpi [options as above]   (N >= 2)
 
 Stages (each printed with progress on stderr):
   1. sample: polydisperse spheres from a sieve curve (--psd FILE: size mm, percent finer by mass; a
@@ -28,6 +29,9 @@ fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chai
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
 state of the last completed stage; --resume DIR continues a killed run from there with the same results
 to round-off).
+--mpi (under mpiexec, N >= 2 ranks): the coupled stages' DEM runs on YADE's MPI engine (yade.mpy) over the
+N - 1 worker ranks, the lattice, the deposition, snapshots, checkpoints and the analysis on rank 0
+(fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI is imported.
 
 How the gradient is imposed: the weakly compressible lattice cannot carry an excess pressure drop of
 rho_f g i H (a lattice density jump of order 1 at these resolutions), so the mean gradient G = rho_f g i_o
@@ -149,7 +153,7 @@ DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "
 # ---- command line -------------------------------------------------------------------------------
 def parse_args(argv):
     a = dict(preset="demo", out=None, yes=False, stages=None, psd=None, sets=[], stop_after=None, resume=None,
-             packing=None, dry_from=None)
+             packing=None, dry_from=None, mpi=False)
     it = iter(argv)
     flags = {"--preset": "preset", "--out": "out", "--psd": "psd", "--packing": "packing", "--resume": "resume",
              "--dry-from": "dry_from"}
@@ -159,6 +163,8 @@ def parse_args(argv):
                 a[flags[tok]] = next(it)
             elif tok == "--yes":
                 a["yes"] = True
+            elif tok == "--mpi":
+                a["mpi"] = True  # main() has set up the ranks (_MPI)
             elif tok == "--fields":
                 a["sets"].append("fields=True")
             elif tok == "--stages":
@@ -289,7 +295,7 @@ def engines(p, damping):
     mm = MatchMaker(algo="val", val=p["restitution"])
     O.engines = [
         ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], label="collider"),  # yade.mpy needs the label
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
                         [Ip2_FrictMat_FrictMat_MindlinPhys(en=mm, es=mm)],
                         [Law2_ScGeom_MindlinPhys_Mindlin()]),
@@ -336,13 +342,16 @@ def contact_state(ids):
                 overlap_d=np.array(ov))
 
 
-def dem_step(st, v_design):
+def dem_step(st, v_design, eng=None):
     """The DEM step [s]: dem_dt_safety x (the stable step of the current contacts plus a design impact at
-    v_design [m/s], fluidise.dem_step.stable_step; or the P-wave bound with dem_step = "pwave")."""
+    v_design [m/s], fluidise.dem_step.stable_step; or the P-wave bound with dem_step = "pwave").
+    With --mpi, while the grains are on the workers, the workers evaluate it (``eng.stable_step``)."""
     p = st.params
     bound = pwave_time_step(st.curve.d_min, p["rho_s"], p["young"])
     if p["dem_step"] == "pwave":
         return p["dem_dt_safety"] * bound
+    if _MPI is not None and eng is not None and _MPI.is_split(O):
+        return p["dem_dt_safety"] * eng.stable_step(p["young"], p["poisson"], v_design)
     bodies = [O.bodies[b] for b in st.ids]
     mass = np.array([b.state.mass for b in bodies])
     inertia = np.array([b.state.inertia[0] for b in bodies])
@@ -386,7 +395,13 @@ def grain_arrays(ids):
 # ---- coupled stages -----------------------------------------------------------------------------
 def make_engine(st, dt_dem):
     p, g = st.params, st.geometry
-    eng = fy.PsmEngine(O, domain=((0, 0, g.z_lo), (g.L, g.L, g.z_hi)),
+    engine = fy.PsmEngine
+    if _MPI is not None:  # --mpi: the grains to the workers, the DEM under yade.mpy
+        per_worker = _MPI.distribute(O, st.ids)
+        print("[column] --mpi: %d DEM workers, %s grains each" % (len(per_worker), "/".join(map(str, per_worker))),
+              file=sys.stderr, flush=True)
+        engine = _MPI.MpiPsmEngine
+    eng = engine(O, domain=((0, 0, g.z_lo), (g.L, g.L, g.z_hi)),
                        fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=g.dx,
                        bc=dict(x="walls", y="walls", z="periodic"), tau=p["tau"], collision=p["collision"],
                        solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
@@ -399,7 +414,7 @@ def make_engine(st, dt_dem):
 def wet_step(st, eng):
     """The DEM step of a coupled stage: the stable step with a design impact at the solver's speed
     limit (the fastest the fluid can carry a grain without the run stopping), at most dt_LBM."""
-    return min(dem_step(st, eng.coupler.speed_limit), eng.dt_lbm)
+    return min(dem_step(st, eng.coupler.speed_limit, eng), eng.dt_lbm)
 
 
 def mean_discharge(eng):
@@ -451,10 +466,15 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
         dt = wet_step(st, eng)
         if dt < O.dt:
             eng.set_dem_step(dt)
+    ov = None
+    if _MPI is not None:  # --mpi: overlaps from the workers (a merge loses them), then the whole scene back on the
+        ov = eng.overlaps()  # master for the stage's end state, snapshot and checkpoint
+        eng.merge()
     wall = time.time() - w0
     ct = eng.coupler.timings()
     t_py = sum(eng.timings[k] - py0[k] for k in ("gather", "scatter"))
-    ov = contact_state(st.ids)["overlap_d"]
+    if ov is None:
+        ov = contact_state(st.ids)["overlap_d"]
     st.dt_dem = O.dt
     return StageRow(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
                     lbm_steps=eng.coupler.lbm_step, q=q, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
@@ -578,6 +598,7 @@ def restore(st):
     """The scene and the fluid of the last completed stage (checkpoint/)."""
     ck = os.path.join(st.out, "checkpoint")
     O.load(os.path.join(ck, "scene.bin.gz"))
+    fy.strip_subdomains(O)  # a checkpoint of an --mpi run holds yade.mpy's subdomain bodies
     engines(st.params, st.params["damping_wet"])
     eng = make_engine(st, st.dt_dem)
     eng.coupler.set_state(np.load(os.path.join(ck, "fluid.npy")))
@@ -628,13 +649,31 @@ def run(a):
     if st.completed < len(st.params["stages"]):
         print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)
         return 0
-    from fluidise import column_report
-    column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES, cli=fluidise_cli())
+    if _MPI is None:
+        from fluidise import column_report
+        column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES, cli=fluidise_cli())
+    else:  # VTK (the report's ParaView files) crashes inside an MPI rank: a child process outside MPI writes it
+        _MPI.call_outside("fluidise.column_report", "write", st.out, analyse(st), st.to_json(), PAPER_VALUES,
+                          cli=fluidise_cli())
     print("[column] done: %s (summary.txt, figures/)" % st.out, file=sys.stderr)
     return 0
 
 
+_MPI = None  # fluidise.mpi with --mpi (rank 0 here; the workers never leave _MPI.serve())
+
+
 def main():
+    global _MPI
+    if "--mpi" in sys.argv[1:]:
+        import fluidise.mpi as fm
+        if fm.rank > 0:
+            fm.serve()
+        try:
+            fm.start()
+        except fm.MpiError as e:
+            print("[column] error: %s" % e, file=sys.stderr)
+            fm.finish(2)
+        _MPI = fm
     try:
         code = run(parse_args(sys.argv[1:]))
     except (ColumnError, PsdError, OSError) as e:
@@ -645,6 +684,8 @@ def main():
         code = 1
     sys.stdout.flush()
     sys.stderr.flush()
+    if _MPI is not None:  # success: the workers leave their command loop; else stop every rank
+        _MPI.finish(0) if code == 0 else _MPI.abort(code)
     os._exit(code)  # yade's own exit would turn every status into 0 or 1
 
 

@@ -19,7 +19,7 @@ function(fluidise_add_gtest name)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
 endfunction()
 
-foreach(dir snapshot analysis lbm yade_engine column views)
+foreach(dir snapshot analysis lbm yade_engine column views mpi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -22,7 +22,7 @@ from yade import pack, utils
 from yade.wrapper import *  # noqa: F401,F403
 
 argv = sys.argv[1:]
-opts = dict(grains=400, lbm=40, settle=15000, n_sub=10, mu_milli=300)
+opts = dict(grains=400, lbm=40, settle=12000, n_sub=10, mu_milli=300)
 out_path = argv[0]
 use_mpi = "--mpi" in argv
 fluid = "--no-fluid" not in argv

@@ -24,6 +24,13 @@ of LBM steps: the grains' states for the steady-state test, the DEM step of the 
 Between ``mpirun`` calls the master holds only the walls (mpy erases the workers' bodies on the
 master); :meth:`MpiPsmEngine.merge` brings the whole scene back (``mpy.mergeScene``) for a snapshot or a
 checkpoint, and the next ``advance`` splits it again (each worker keeps its grains and their loads).
+A scene saved after a merge holds mpy's subdomain bodies: ``fluidise.yade.strip_subdomains`` after
+loading it.
+
+mpy's first split rebuilds every contact a subdomain boundary cuts and every grain-wall contact (the
+workers import those bodies afresh), so their tangential (Mindlin) history restarts from zero once:
+frictionless grains give the serial run to round-off (tests/mpi), frictional ones the same state only
+statistically.
 """
 import builtins
 import os
@@ -93,6 +100,29 @@ def abort(code, message=None):
     comm.Abort(code)
 
 
+def call_outside(module, function, *args, **kw):
+    """``module.function(*args, **kw)`` (JSON arguments) in a child Python process outside MPI (the
+    MPI launcher's variables removed): VTK, which the column report loads for its ParaView files,
+    crashes with a segmentation fault when imported inside an MPI rank (measured with Debian's
+    OpenMPI 4.1 and python3-vtk9). Raises MpiError with the child's stderr when it fails."""
+    import json
+    import subprocess
+    import tempfile
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "HYDRA_", "PMI_"))}
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(dict(module=module, function=function, args=args, kw=kw), f, default=float)
+    code = ("import importlib, json, sys; a = json.load(open(sys.argv[1])); "
+            "getattr(importlib.import_module(a['module']), a['function'])(*a['args'], **a['kw'])")
+    try:
+        r = subprocess.run(["/usr/bin/python3", "-c", code, f.name], env=env, capture_output=True, text=True)
+    finally:
+        os.unlink(f.name)
+    if r.stderr.strip():
+        print(r.stderr.strip(), file=sys.stderr)
+    if r.returncode != 0:
+        raise MpiError("%s.%s outside MPI failed (exit %d)" % (module, function, r.returncode))
+
+
 def is_split(O):
     """True while the grains live on the workers (between mpirun calls without a merge)."""
     return bool(getattr(O, "splitted", False))
@@ -116,18 +146,6 @@ def distribute(O, ids, workers=None):
         for k in chunk:
             O.bodies[ids[k]].subdomain = part + 1
     return [len(c) for c in np.array_split(order, workers)]
-
-
-def strip_subdomains(O):
-    """Erase mpy's subdomain bodies from a scene loaded from a save made after a merge (a checkpoint),
-    so that it can be split again or run serially. Returns how many were erased."""
-    gone = [b.id for b in O.bodies if b is not None and getattr(b, "isSubdomain", False)]
-    for i in gone:
-        O.bodies.erase(i)
-    for b in O.bodies:
-        if b is not None:
-            b.subdomain = 0
-    return len(gone)
 
 
 # ---- the master's engine ------------------------------------------------------------------------
@@ -232,12 +250,15 @@ class MpiPsmEngine(PsmEngine):
         """The workers' DEM step of their grains' current contacts (min over workers; fluidise.dem_step)."""
         r = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_contacts(%r, %r, %r)"
                             % (young, poisson, v_design), wait=True)
-        return min(dt for dt, _ in r)
+        return min(r)
 
     def overlaps(self):
-        """overlap / d of every real contact (each once), gathered from the workers."""
-        r = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_contacts(1.0, 0.0, 0.0)", wait=True)
-        return np.concatenate([np.asarray(ov, dtype=float) for _, ov in r]) if r else np.zeros(0)
+        """overlap / d of every real contact, each once, from the workers (call it before ``merge``:
+        YADE does not carry ScGeom.penetrationDepth across the merge, the merged contacts have NaN)."""
+        if not is_split(self.O):
+            raise MpiError("MpiPsmEngine.overlaps: the grains are not on the workers")
+        r = mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_overlaps()", wait=True)
+        return np.concatenate([np.asarray(ov, dtype=float) for ov in r]) if r else np.zeros(0)
 
 
 # ---- the workers' side (called from the engine loop and from mpy's command loop) -----------------
@@ -307,14 +328,15 @@ def local_states():
 
 
 def local_contacts(young, poisson, v_design):
-    """(stable DEM step of the owned grains, overlap / d of the contacts this worker counts): every
-    real contact with an owned grain enters the step (its stiffness acts on that grain); for the
-    overlaps a contact is counted by the owner of its lower grain id (walls are no grains)."""
+    """The stable DEM step of the grains this worker owns (fluidise.dem_step.stable_step): every real
+    contact of an owned grain adds its stiffness to that grain (a contact with a grain of another
+    worker or with a wall counts as index -1 on the other side, as walls do in the serial step)."""
     from yade import O
     ids = _worker.own()
+    if not ids:
+        return float("inf")
     index = {b: k for k, b in enumerate(ids)}
-    grains = set(_worker.ids)
-    i, j, nrm, kn, ks, ov = [], [], [], [], [], []
+    i, j, nrm, kn, ks = [], [], [], [], []
     for it in O.interactions:
         if not it.isReal:
             continue
@@ -327,16 +349,30 @@ def local_contacts(young, poisson, v_design):
         nrm.append((n[0], n[1], n[2]))
         kn.append(it.phys.kn)
         ks.append(it.phys.ks)
-        pair = [x for x in (it.id1, it.id2) if x in grains]
-        if min(pair) in index:
-            d = sum(O.bodies[x].shape.radius for x in pair)
-            if len(pair) == 1:
-                d *= 2.0  # a wall contact: the grain's diameter
-            ov.append(it.geom.penetrationDepth / d)
     bodies = [O.bodies[b] for b in ids]
     mass = np.array([b.state.mass for b in bodies])
     inertia = np.array([b.state.inertia[0] for b in bodies])
     radius = np.array([b.shape.radius for b in bodies])
     contacts = dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks))
-    dt = stable_step(mass, inertia, radius, contacts, young, poisson, v_design) if ids else float("inf")
-    return dt, ov
+    return stable_step(mass, inertia, radius, contacts, young, poisson, v_design)
+
+
+def local_overlaps():
+    """overlap / d of the real contacts this worker counts: a contact with a grain is counted by the
+    owner of its lower grain id (a contact cut by a subdomain boundary lives on both workers), d is the
+    sum of the radii (a grain's diameter against a wall), as contact_state in the column script."""
+    from yade import O
+    owned = set(_worker.own())
+    grains = set(_worker.ids)
+    ov = []
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        pair = [x for x in (it.id1, it.id2) if x in grains]
+        if not pair or min(pair) not in owned:
+            continue
+        d = sum(O.bodies[x].shape.radius for x in pair)
+        if len(pair) == 1:
+            d *= 2.0
+        ov.append(it.geom.penetrationDepth / d)
+    return ov

@@ -243,3 +243,16 @@ class PsmEngine:
 
     def fluid_profile(self):
         return self.coupler.fluid_profile()
+
+
+def strip_subdomains(O):
+    """Erase the subdomain bodies that YADE's MPI engine (yade.mpy, ``fluidise.mpi``) leaves in a scene
+    saved after a merge, and give every body back to subdomain 0, so that a loaded checkpoint of a
+    distributed run can run serially or be split again. Returns how many were erased."""
+    gone = [b.id for b in O.bodies if b is not None and getattr(b, "isSubdomain", False)]
+    for i in gone:
+        O.bodies.erase(i)
+    for b in O.bodies:
+        if b is not None and b.subdomain != 0:
+            b.subdomain = 0
+    return len(gone)

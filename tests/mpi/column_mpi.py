@@ -1,0 +1,202 @@
+# SPDX-License-Identifier: MIT
+"""The fluidisation column with --mpi (real mpiexec, 3 ranks oversubscribed on the test machine's cores).
+
+usage: column_mpi.py kill    YADE MPIEXEC SCRIPT DRY_RUN OUT     (distributed run, one worker killed)
+       column_mpi.py resume  YADE MPIEXEC SCRIPT OUT             (--resume OUT --mpi to the end)
+       column_mpi.py serial  YADE SCRIPT DRY_RUN OUT             (the serial twin)
+       column_mpi.py compare CLI MPI_OUT SERIAL_OUT
+
+All runs start from the test preset's dry, frictional state (--dry-from the column_run test's output)
+with the same short wet protocol (OPTIONS): hydrostatic, then i_o = 0.5 and 0.8 x Terzaghi's i_cr, both
+below the onset, where the bed stays a static packing (at and above the onset the bed flows and the
+two runs can only be compared over an ensemble of seeds, far beyond a ctest's minutes).
+
+kill: the worker of rank 1 is sent SIGKILL once stage 2 has started (stage 1's checkpoint is complete).
+The whole job must stop (mpiexec exits non-zero within 60 s, saying which rank died) and leave stage 1's
+checkpoint intact: meta.json says stage 1, the scene and the fluid state load, the snapshots of the
+hydrostatic state and stage 1 are there and stage 2's is not.
+resume: continues that checkpoint under mpiexec to the end (analysis and report included), exit 0.
+compare: the distributed (killed and resumed) run against the serial one. They cannot agree to
+round-off: yade.mpy's split (at the start of the coupled stages and again at the resume) rebuilds the
+contacts cut by a subdomain boundary and every grain-wall contact, restarting their tangential
+(Mindlin) history, after which the chaotic granular dynamics and the other summation order make the
+grain trajectories diverge. The frictionless round-off test is tests/mpi/exchange_roundoff.py.
+The hydrostatic state and stage 1 (run by the distributed job before the kill, after one split) must
+agree with the serial run: hydrostatic bed height within 0.2 % and porosity within 0.002 (a
+rearrangement of the cut contacts would move the bed top by a fraction of a grain, 0.2 % is 0.05 d_max;
+measured 3e-8), the discharge velocity of every stage within 3 % (Darcy flow through the same packing;
+measured 5e-6 at 0.5 i_cr; 2.7 % at 1.0 i_cr, the onset, which is why the stages stay below it), Z of every layer and stage within 0.15 (one contact in ~7 per 100 grains; measured <= 0.02) and
+sigma'zz / sigma'zz0 of every layer and stage within 0.05 (the quantity whose zero marks the onset;
+measured <= 1.3e-5 at 0.5 i_cr).
+Stage 2 was run after the resume, i.e. after a second split, which restarts the tangential history of
+every grain-wall contact once more (in this 5 d_max column most grains touch a wall) in the middle of
+the stage-to-stage transient (the short stages end before the discharge is steady; the bed is still
+moving, v ~ 3e-4 m/s): its discharge within 10 % (measured 3.9 %), Z within 0.15 (measured <= 0.04) and
+sigma'zz / sigma'zz0 within 0.05 (measured <= 0.009) per layer.
+"""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+OPTIONS = ["--preset", "test", "--stages", "0.5,0.8", "--set", "stage_min_time=0.005", "--set", "stage_max_time=0.01",
+           "--set", "ramp_lbm=100"]
+ENV = dict(os.environ, FLUIDISE_THREADS="1")
+
+
+def mpi_cmd(yade, mpiexec, script, *args):
+    return [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", "3", yade, "-n", "-x", script] + list(args)
+
+
+def rank_pid(parent, rank):
+    """The pid of the child of ``parent`` (mpiexec) that is MPI rank ``rank``."""
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % d) as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            if ppid != parent:
+                continue
+            with open("/proc/%s/environ" % d, "rb") as f:
+                env = f.read().split(b"\0")
+        except OSError:
+            continue
+        if ("OMPI_COMM_WORLD_RANK=%d" % rank).encode() in env:
+            return int(d)
+    return None
+
+
+def kill(yade, mpiexec, script, dry, out):
+    subprocess.run(["rm", "-rf", out])
+    log = open(out + ".log", "w")
+    p = subprocess.Popen(mpi_cmd(yade, mpiexec, script, *OPTIONS, "--dry-from", dry, "--out", out, "--mpi"),
+                         stdout=log, stderr=subprocess.STDOUT, env=ENV)
+    deadline = time.time() + 900
+    while time.time() < deadline and p.poll() is None:
+        with open(out + ".log") as f:
+            if "stage stage2" in f.read():
+                break
+        time.sleep(0.5)
+    if p.poll() is not None:
+        sys.exit("the run ended (exit %s) before stage 2 started; log %s.log" % (p.returncode, out))
+    time.sleep(3)  # into stage 2
+    pid = rank_pid(p.pid, 1)
+    if pid is None:
+        p.kill()
+        sys.exit("no process of rank 1 among mpiexec's children")
+    os.kill(pid, signal.SIGKILL)
+    t0 = time.time()
+    try:
+        code = p.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        sys.exit("FAIL: the job was still running 60 s after rank 1 was killed")
+    with open(out + ".log") as f:
+        text = f.read()
+    print("rank 1 (pid %d) killed; mpiexec exited %d after %.1f s" % (pid, code, time.time() - t0))
+    failures = []
+    if code == 0:
+        failures.append("mpiexec exit status 0 after a worker was killed")
+    if "rank 1" not in text or "signal 9" not in text:
+        failures.append("no message naming the killed rank and its signal in the output")
+    ck = os.path.join(out, "checkpoint")
+    with open(os.path.join(ck, "meta.json")) as f:
+        meta = json.load(f)
+    if meta["completed"] != 1:
+        failures.append("the checkpoint says stage %s, expected 1" % meta["completed"])
+    fluid = np.load(os.path.join(ck, "fluid.npy"))
+    if not np.all(np.isfinite(fluid)) or fluid.size == 0:
+        failures.append("the fluid state of the checkpoint is empty or not finite")
+    snaps = sorted(os.listdir(os.path.join(out, "snapshots")))
+    if snaps != ["00_hydrostatic.h5", "01_stage1.h5"]:
+        failures.append("snapshots %s, expected the hydrostatic state and stage 1 only" % snaps)
+    if [os.path.basename(s) for s in meta["snapshots"]] != ["00_hydrostatic.h5", "01_stage1.h5"]:
+        failures.append("the checkpoint lists snapshots %s" % meta["snapshots"])
+    if failures:
+        sys.exit("FAIL: " + "; ".join(failures) + "\n" + text[-3000:])
+    print("OK: the job stopped; stage 1's checkpoint is intact")
+
+
+def resume(yade, mpiexec, script, out):
+    r = subprocess.run(mpi_cmd(yade, mpiexec, script, "--resume", out, "--mpi"), capture_output=True, text=True,
+                       env=ENV, timeout=900)
+    if r.returncode != 0:
+        sys.exit("FAIL: --resume --mpi exit %d\n%s" % (r.returncode, (r.stdout + r.stderr)[-3000:]))
+    for f in ("summary.json", "series.json", "layers.csv", "stages.csv", "snapshots/02_stage2.h5"):
+        if not os.path.exists(os.path.join(out, f)):
+            sys.exit("FAIL: the resumed run wrote no %s" % f)
+    print("OK: resumed and finished")
+
+
+def serial(yade, script, dry, out):
+    subprocess.run(["rm", "-rf", out])
+    # the same stages and one more that is not run: --stop-after 2 ends before the report
+    opts = [o if o != "0.5,0.8" else "0.5,0.8,2.0" for o in OPTIONS]
+    r = subprocess.run([yade, "-n", "-x", script] + opts + ["--dry-from", dry, "--out", out, "--stop-after", "2"],
+                       capture_output=True, text=True, env=ENV, timeout=900)
+    if r.returncode != 0:
+        sys.exit("FAIL: serial run exit %d\n%s" % (r.returncode, (r.stdout + r.stderr)[-3000:]))
+    print("OK: serial twin")
+
+
+def layers(cli, out):
+    meta = json.load(open(os.path.join(out, "checkpoint", "meta.json")))
+    plan = meta["bed"]["plan"]
+    snaps = [os.path.join(out, "snapshots", os.path.basename(s)) for s in meta["snapshots"]]
+    r = subprocess.run([cli, "analyse"] + snaps + ["--reference", snaps[0], "--layers", str(plan["layers"]),
+                                                   "--exclude-bottom", repr(plan["boundary"]), "--format", "csv"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("fluidise analyse failed: %s" % r.stderr)
+    rows = list(csv.DictReader(r.stdout.splitlines()))
+    table = {}
+    for row in rows:
+        if row["layer"].isdigit():  # the layers, not the whole-bed row
+            table[(os.path.basename(row["file"]), int(row["layer"]))] = row
+    return meta, table
+
+
+def compare(cli, mpi_out, serial_out):
+    mm, lm = layers(cli, mpi_out)
+    ms, ls = layers(cli, serial_out)
+    failures = []
+
+    def check(what, a, b, tol, relative=False):
+        d = abs(a - b) / (abs(b) if relative else 1.0)
+        print("%-40s mpi %.6g serial %.6g  diff %.3g%s (tol %g)" % (what, a, b, d, " rel" if relative else "", tol))
+        if not d <= tol:
+            failures.append(what)
+
+    check("hydrostatic bed height [m]", mm["bed"]["height"], ms["bed"]["height"], 2e-3, True)
+    check("hydrostatic porosity", mm["bed"]["porosity"], ms["bed"]["porosity"], 2e-3)
+    rows_m = {r["stage"]: r for r in mm["rows"]}
+    resumed = {"stage2", "02_stage2.h5"}  # run after the resume (a second split): see the module doc
+    for r in ms["rows"]:
+        if r["stage"] != "hydrostatic":
+            check("%s discharge q [m/s]" % r["stage"], rows_m[r["stage"]]["q"], r["q"],
+                  0.10 if r["stage"] in resumed else 0.03, True)
+    for (snap, layer), row in sorted(ls.items()):
+        other = lm.get((snap, layer))
+        if other is None:
+            failures.append("no layer %d of %s in the distributed run" % (layer, snap))
+            continue
+        check("%s layer %d Z" % (snap, layer), float(other["Z"]), float(row["Z"]), 0.15)
+        s0m, s0s = float(lm[("00_hydrostatic.h5", layer)]["sigma_zz"]), float(ls[("00_hydrostatic.h5", layer)]["sigma_zz"])
+        check("%s layer %d sigma'zz/sigma'zz0" % (snap, layer), float(other["sigma_zz"]) / s0m,
+              float(row["sigma_zz"]) / s0s, 0.05)
+    if len(mm["rows"]) != len(ms["rows"]):
+        failures.append("%d stages distributed, %d serial" % (len(mm["rows"]), len(ms["rows"])))
+    if failures:
+        sys.exit("FAIL: " + "; ".join(failures))
+    print("OK")
+
+
+if __name__ == "__main__":
+    mode, args = sys.argv[1], sys.argv[2:]
+    dict(kill=kill, resume=resume, serial=serial, compare=compare)[mode](*args)

@@ -49,6 +49,7 @@ comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split onc
 rank = mpy.rank
 size = mpy.numThreads
 _STATE, _LOAD = 9, 6         # doubles per grain: pos, vel, angVel; force, torque
+POLL_S = 1e-4                # the workers' sleep between tests of the loads' arrival [s]
 
 
 class MpiError(RuntimeError):
@@ -237,8 +238,8 @@ class MpiPsmEngine(PsmEngine):
         loads[:, 0:3] = self.coupler.forces()
         if self.torque:
             loads[:, 3:6] = self.coupler.torques()
-        comm.Scatterv([np.ascontiguousarray(loads[where]).ravel(), counts * _LOAD, displs * _LOAD, MPI.DOUBLE],
-                      np.empty(0), root=0)
+        comm.Iscatterv([np.ascontiguousarray(loads[where]).ravel(), counts * _LOAD, displs * _LOAD, MPI.DOUBLE],
+                       np.empty(0), root=0).Wait()
         t3 = time.perf_counter()
         tm = self.timings
         tm["gather"] += t1 - t0
@@ -291,7 +292,12 @@ class _Worker:
             comm.gather(owned, root=0)
         comm.Gatherv(self.pack(), None, root=0)
         loads = np.empty(len(owned) * _LOAD)
-        comm.Scatterv(None, loads, root=0)
+        # While the master runs the lattice the workers wait asleep: a blocking MPI wait spins and takes
+        # the cores the master's OpenMP threads need (measured: the Coupler 3x slower with 2 spinning
+        # workers on 2 cores); POLL_S of latency is nothing next to an LBM step.
+        req = comm.Iscatterv(None, loads, root=0)
+        while not req.Test():
+            time.sleep(POLL_S)
         loads = loads.reshape(-1, _LOAD).tolist()
         setF, setT = O.forces.setPermF, O.forces.setPermT
         for i, l in zip(owned, loads):

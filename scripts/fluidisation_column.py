@@ -626,6 +626,8 @@ def run(a):
               % (p["preset"], p["n_grains"], st.curve.d_min * 1e3, st.curve.d_max * 1e3, st.geometry.L * 1e3,
                  st.geometry.dx * 1e3, est["lattice"], est["dt_lbm"], est["n_sub"], est["memory_GB"],
                  est["hours_max"]), file=sys.stderr, flush=True)
+        if _MPI is not None:
+            print(_MPI.estimate_note(p["n_grains"], st.geometry.cells, est), file=sys.stderr, flush=True)
         if p["preset"] == "paper" and not a["yes"]:
             print("[column] the paper preset is a long run: add --yes to start it", file=sys.stderr)
             return 3

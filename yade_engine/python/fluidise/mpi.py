@@ -130,23 +130,83 @@ def is_split(O):
 
 
 def distribute(O, ids, workers=None):
-    """Give each grain of ``ids`` to a worker (``Body.subdomain`` 1..workers): equal counts in slabs
-    along the longest extent of the grain centres (few grains on slab faces: few mirror bodies). The
-    other bodies (walls) stay on the master (subdomain 0). Labels the scene's InsertionSortCollider
-    "collider": mpy calls it by that name, and without it the split silently loses every contact with
-    the master's bodies (the walls). Returns the number of grains per worker."""
+    """Give each grain of ``ids`` to a worker (``Body.subdomain`` 1..workers) by recursive coordinate
+    bisection: the grains are cut across the longest extent of their centres into two groups sized in
+    proportion to the workers each gets, and so on (equal counts per worker; slabs for 2 workers, blocks
+    once a slab would be thinner than a grain, which would make every grain a mirror of several
+    subdomains). The other bodies (walls) stay on the master (subdomain 0). Labels the scene's
+    InsertionSortCollider "collider": mpy calls it by that name, and without it the split silently loses
+    every contact with the master's bodies (the walls). Returns the number of grains per worker."""
     workers = workers or size - 1
     for e in O.engines:  # mpy's parallelCollide calls the engine labelled "collider" (a stale default otherwise)
         if type(e).__name__ == "InsertionSortCollider":
             e.label = "collider"
             builtins.collider = e
     pos = np.array([[O.bodies[i].state.pos[k] for k in range(3)] for i in ids])
-    axis = int(np.argmax(pos.max(axis=0) - pos.min(axis=0)))
-    order = np.argsort(pos[:, axis], kind="stable")
-    for part, chunk in enumerate(np.array_split(order, workers)):
-        for k in chunk:
+    parts = bisect(pos, workers)
+    for part, members in enumerate(parts):
+        for k in members:
             O.bodies[ids[k]].subdomain = part + 1
-    return [len(c) for c in np.array_split(order, workers)]
+    return [len(m) for m in parts]
+
+
+def bisect(pos, parts):
+    """Index arrays of ``parts`` groups of the points ``pos`` (n,3): recursive coordinate bisection."""
+    def split(idx, n):
+        if n == 1:
+            return [idx]
+        p = pos[idx]
+        axis = int(np.argmax(p.max(axis=0) - p.min(axis=0)))
+        order = idx[np.argsort(p[:, axis], kind="stable")]
+        n_lo = n // 2
+        cut = int(round(len(idx) * n_lo / n))
+        return split(order[:cut], n_lo) + split(order[cut:], n - n_lo)
+    return split(np.arange(len(pos)), parts)
+
+
+# ---- cost model of a distributed run ------------------------------------------------------------
+# Per LBM step: n_sub DEM steps on W = cores - 1 workers, the exchange, one lattice step on the master
+# (the workers sleep meanwhile, so the master's OpenMP threads may use every core of its node):
+#   t = n_sub (C_DEM N / W + O_MPY) + C_EX_WORKER N / W + C_EX_MASTER N + cells / (R_CELL threads)
+# The rates of the serial estimate (fluidise.column.estimate) and, measured on the 2-core VM (tests/mpi):
+C_DEM = 1 / 1.2e6            # DEM [s per grain-step], YADE -j1, Hertz-Mindlin (column.estimate's rate)
+R_CELL = 4.5e6               # lattice [cells/s per thread] (column.estimate: 9e6 on 2 threads)
+C_EX_WORKER = 2.7e-6         # a worker's gather + setPermF/T [s per grain] (DESIGN: 1.5 + 1.2 us)
+C_EX_MASTER = 0.15e-6        # master: Gatherv + Scatterv of 15 doubles (0.027 ms / 600 grains measured,
+#                              bench_exchange.py) and the reordering [s per grain]
+O_MPY_MEASURED = 2.0e-3      # yade.mpy's own cost per DEM step [s] measured here (1.7-2.4 ms with 1-3
+#                              workers, 2-4 ranks on 2 shared cores: mostly waiting for a core)
+O_MPY_DEDICATED = 1.0e-4     # the same on dedicated cores [s], estimated: 4 mpy PyRunners per step at
+#                              13.5 us (measured) plus ~4 collectives; measure it on the cluster
+NODE_CORES = 16              # cores of the master's node the lattice can use
+
+
+def projection(n_grains, cells, n_sub, lbm_steps, serial_hours, cores, overhead=O_MPY_DEDICATED):
+    """Wall-time estimate [h] of a run with the DEM on ``cores`` - 1 workers (from the serial estimate's
+    numbers: fluidise.column.estimate's n_sub, lbm_steps_max, hours_max). The dry deposition stays on the
+    master (it is not distributed): its share of the serial estimate is kept as it is."""
+    w = max(1, cores - 1)
+    t_dem = n_sub * (C_DEM * n_grains / w + overhead)
+    t_ex = C_EX_WORKER * n_grains / w + C_EX_MASTER * n_grains
+    t_fluid = cells / (R_CELL * min(cores, NODE_CORES))
+    serial_wet = lbm_steps * (cells / (2 * R_CELL) + n_sub * n_grains * C_DEM)
+    dry = max(0.0, serial_hours * 3600 - serial_wet)
+    wet = lbm_steps * (t_dem + t_ex + t_fluid)
+    return dict(cores=cores, workers=w, hours=(wet + dry) / 3600, wet_hours=wet / 3600, dry_hours=dry / 3600,
+                per_lbm_step=dict(dem=t_dem, exchange=t_ex, fluid=t_fluid))
+
+
+def estimate_note(n_grains, cells, est, ranks=None):
+    """The --mpi line printed with the serial estimate: this job's ranks and 16/64/256 cores."""
+    ranks = ranks or size
+    rows = []
+    for cores in [ranks] + [c for c in (16, 64, 256) if c != ranks]:
+        a = projection(n_grains, cells, est["n_sub"], est["lbm_steps_max"], est["hours_max"], cores)
+        b = projection(n_grains, cells, est["n_sub"], est["lbm_steps_max"], est["hours_max"], cores, O_MPY_MEASURED)
+        rows.append("%d cores %.3g h (%.3g h at this VM's mpy overhead)" % (cores, a["hours"], b["hours"]))
+    dry = projection(n_grains, cells, est["n_sub"], est["lbm_steps_max"], est["hours_max"], ranks)["dry_hours"]
+    return ("[column] --mpi estimate (DEM of the coupled stages on cores - 1 workers, deposition %.3g h serial on "
+            "rank 0): %s" % (dry, "; ".join(rows)))
 
 
 # ---- the master's engine ------------------------------------------------------------------------

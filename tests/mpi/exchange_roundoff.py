@@ -3,12 +3,13 @@
 
 usage: exchange_roundoff.py YADE MPIEXEC SCENE_SCRIPT OUT_DIR
 
-Runs tests/mpi/mpi_scene.py (300 frictionless grains settled, then 30 coupled LBM steps of 10 DEM steps)
+Runs tests/mpi/mpi_scene.py (300 frictionless grains settled, then 30 coupled LBM steps, of 10 DEM steps
+for the first 15 and 20 after that: the workers' runner and DEM step must follow the master's change)
 serially and with the DEM on 2 yade.mpy workers (mpiexec -n 3, oversubscribed). Frictionless grains have
 no contact history, so mpy's split changes nothing but the order in which each grain's contact forces
 are summed: the two runs must agree to round-off. Reference: the serial run. Tolerances: positions
 within 1e-12 of the box width (measured 2e-16), velocities within 1e-9 of the largest grain speed
-(measured 2e-12: round-off grows through the contact network over 310 steps) and the lattice's total
+(measured 2e-12: round-off grows through the contact network over 460 steps) and the lattice's total
 force within 1e-9 of its magnitude (measured 1e-15). A wrong exchange (loads to the wrong grains, held
 one step too long or short, a missed wall contact) is off by 1e-3 or more.
 """
@@ -21,7 +22,7 @@ import numpy as np
 
 yade, mpiexec, scene, out = sys.argv[1:5]
 os.makedirs(out, exist_ok=True)
-common = ["--grains", "300", "--lbm", "30", "--mu-milli", "0"]
+common = ["--grains", "300", "--lbm", "30", "--mu-milli", "0", "--change-step"]
 runs = {"serial": [yade, "-n", "-x", scene, os.path.join(out, "serial.json")] + common,
         "mpi": [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", "3", yade, "-n", "-x", scene,
                 os.path.join(out, "mpi.json"), "--mpi"] + common}

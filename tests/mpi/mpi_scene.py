@@ -2,15 +2,15 @@
 """A small coupled scene, serial or with the DEM on yade.mpy workers (fluidise.mpi): the feasibility
 check and the benchmark of the distributed exchange.
 
-  yade -n -x mpi_scene.py OUT.json [--grains N] [--lbm K] [--settle S] [--mu-milli M] [--no-fluid]
+  yade -n -x mpi_scene.py OUT.json [--grains N] [--lbm K] [--settle S] [--mu-milli M] [--width W] [--change-step] [--no-fluid]
   mpiexec --allow-run-as-root --oversubscribe -n 3 yade -n -x mpi_scene.py OUT.json --mpi [...]
 
-N spheres (0.30-0.45 mm) rain into a square box of walls and settle for S DEM steps (serially, on the
+N spheres (0.30-0.45 mm) rain into a square box of walls (W d_max wide, default 5) and settle for S DEM steps (serially, on the
 master), then K LBM steps of a PSM fluid (5 cells per smallest grain, walls on x and y, an upward
 pressure drop along z) are coupled to them. Writes OUT.json: per-LBM-step wall times (DEM steps,
 exchange split), the grains' final states (ids, pos, vel) and the lattice's force sum.
 --mu-milli 0: frictionless grains (no contact history, which mpy's first split resets for the contacts
-it cuts: then the distributed run is the serial one to round-off). With --no-fluid only the DEM runs (K x n_sub steps): the DEM step time per worker count.
+it cuts: then the distributed run is the serial one to round-off). --change-step doubles n_sub halfway through the coupled steps. With --no-fluid only the DEM runs (K x n_sub steps): the DEM step time per worker count.
 """
 import json
 import os
@@ -22,7 +22,7 @@ from yade import pack, utils
 from yade.wrapper import *  # noqa: F401,F403
 
 argv = sys.argv[1:]
-opts = dict(grains=400, lbm=40, settle=12000, n_sub=10, mu_milli=300)
+opts = dict(grains=400, lbm=40, settle=12000, n_sub=10, mu_milli=300, width=5)
 out_path = argv[0]
 use_mpi = "--mpi" in argv
 fluid = "--no-fluid" not in argv
@@ -38,7 +38,7 @@ if use_mpi:
 import fluidise.yade as fy  # noqa: E402
 
 d_min, d_max = 0.30e-3, 0.45e-3
-L = 5 * d_max
+L = opts["width"] * d_max
 mat = O.materials.append(FrictMat(young=3e5, poisson=0.3, frictionAngle=opts["mu_milli"] * 1e-3, density=2650, label="grains"))
 sp = pack.SpherePack()
 sp.makeCloud((0, 0, 0), (L, L, 4 * L), rMean=0.5 * 0.5 * (d_min + d_max), rRelFuzz=0.2, num=opts["grains"], seed=3)
@@ -72,14 +72,18 @@ if fluid:
     eng.advance(1)                             # the first split (scene broadcast) and the layout
     for k in ("gather", "coupler", "scatter", "exchanges"):
         eng.timings[k] = 0
-    t0 = time.perf_counter()
-    eng.advance(opts["lbm"])
+    t0, iter0 = time.perf_counter(), O.iter
+    half = opts["lbm"] // 2
+    eng.advance(half)
+    if "--change-step" in argv:  # n_sub doubled halfway (with --mpi the workers' runner and O.dt must follow)
+        eng.set_dem_step(eng.dt_lbm / (2 * eng.n_sub))
+    eng.advance(opts["lbm"] - half)
     wall = time.perf_counter() - t0
     tm = eng.timings
     res.update(n_sub=eng.n_sub, wall_per_lbm=wall / opts["lbm"], exchanges=tm["exchanges"],
                gather_ms=1e3 * tm["gather"] / tm["exchanges"], coupler_ms=1e3 * tm["coupler"] / tm["exchanges"],
                scatter_ms=1e3 * tm["scatter"] / tm["exchanges"])
-    res["dem_ms_per_step"] = 1e3 * (wall - tm["gather"] - tm["coupler"] - tm["scatter"]) / (opts["lbm"] * eng.n_sub)
+    res["dem_ms_per_step"] = 1e3 * (wall - tm["gather"] - tm["coupler"] - tm["scatter"]) / (O.iter - iter0)
     res["force_sum"] = [float(x) for x in np.asarray(eng.coupler.forces()).sum(axis=0)]
     if use_mpi:
         t1 = time.perf_counter()

@@ -61,7 +61,7 @@ import fluidise.yade as fy  # noqa: E402
 from fluidise import bed as fbed  # noqa: E402
 from fluidise.column import (PAPER_VALUES, Bed, ColumnError, ColumnState, StageRow, check_params,  # noqa: E402
                              estimate, write_json)
-from fluidise.dem_step import pwave_time_step, stable_step  # noqa: E402
+from fluidise.dem_step import pwave_time_step  # noqa: E402
 from fluidise.progress import Progress  # noqa: E402
 from fluidise.psd import PsdError, SieveCurve  # noqa: E402
 from fluidise.steady import SteadyWindow  # noqa: E402
@@ -319,29 +319,6 @@ def contact_count(grains):
 
 
 # ---- the DEM step -------------------------------------------------------------------------------
-def contact_state(ids):
-    """Arrays of the real contacts (body indices into ids, -1 for walls) and their overlaps / d."""
-    index = {b: k for k, b in enumerate(ids)}
-    i, j, nrm, kn, ks, ov = [], [], [], [], [], []
-    radius = [O.bodies[b].shape.radius for b in ids]
-    for it in O.interactions:
-        if not it.isReal:
-            continue
-        a, b = index.get(it.id1, -1), index.get(it.id2, -1)
-        n = it.geom.normal
-        i.append(a)
-        j.append(b)
-        nrm.append((n[0], n[1], n[2]))
-        kn.append(it.phys.kn)
-        ks.append(it.phys.ks)
-        d = (radius[a] if a >= 0 else 0.0) + (radius[b] if b >= 0 else 0.0)
-        if a < 0 or b < 0:
-            d *= 2.0  # a wall contact: the grain's diameter
-        ov.append(it.geom.penetrationDepth / d if d > 0 else 0.0)
-    return dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks),
-                overlap_d=np.array(ov))
-
-
 def dem_step(st, v_design, eng=None):
     """The DEM step [s]: dem_dt_safety x (the stable step of the current contacts plus a design impact at
     v_design [m/s], fluidise.dem_step.stable_step; or the P-wave bound with dem_step = "pwave").
@@ -352,12 +329,7 @@ def dem_step(st, v_design, eng=None):
         return p["dem_dt_safety"] * bound
     if _MPI is not None and eng is not None and _MPI.is_split(O):
         return p["dem_dt_safety"] * eng.stable_step(p["young"], p["poisson"], v_design)
-    bodies = [O.bodies[b] for b in st.ids]
-    mass = np.array([b.state.mass for b in bodies])
-    inertia = np.array([b.state.inertia[0] for b in bodies])
-    radius = np.array([b.shape.radius for b in bodies])
-    dt = stable_step(mass, inertia, radius, contact_state(st.ids), p["young"], p["poisson"], v_design)
-    return p["dem_dt_safety"] * dt
+    return p["dem_dt_safety"] * fy.stable_dem_step(O, st.ids, p["young"], p["poisson"], v_design)
 
 
 def dry_equilibrium(st, stage, prog):
@@ -474,7 +446,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
     ct = eng.coupler.timings()
     t_py = sum(eng.timings[k] - py0[k] for k in ("gather", "scatter"))
     if ov is None:
-        ov = contact_state(st.ids)["overlap_d"]
+        ov = fy.contact_state(O, st.ids)["overlap_d"]
     st.dt_dem = O.dt
     return StageRow(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
                     lbm_steps=eng.coupler.lbm_step, q=q, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),

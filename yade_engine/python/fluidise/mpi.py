@@ -14,12 +14,15 @@ steps, just before NewtonIntegrator, on every rank at the same iteration): each 
 (position, velocity, angular velocity) of the coupled grains it owns into one float64 buffer, the
 master receives them with one ``MPI_Gatherv`` on mpy's communicator, runs the Coupler, and returns
 (force, torque) with one ``MPI_Scatterv``; the workers set them with ``O.forces.setPermF/setPermT``, so
-they hold for exactly the next n_sub DEM steps, as in the serial engine. Buffer collectives of mpi4py
-rather than ``mpy.sendCommand`` (a pickled command string executed by the worker, then a pickled reply):
-sendCommand only reaches workers that wait in mpy's command loop, i.e. between ``mpirun`` calls, and
-measured here it costs ~1 ms per round trip plus pickling, against ~0.1 ms for the Gatherv+Scatterv
-of 600 grains (``tests/mpi/bench_exchange.py``). sendCommand is used for what happens once per chunk
-of LBM steps: the grains' states for the steady-state test, the DEM step of the current contacts.
+they hold for exactly the next n_sub DEM steps, as in the serial engine; while the master steps the
+lattice the workers wait asleep. Buffer collectives of mpi4py rather than mpy's own means, by
+measurement (``tests/mpi/bench_exchange.py``, 600 grains, 1 / 2 workers on the 2-core VM): Gatherv +
+Scatterv 0.011 / 0.027 ms per exchange; pickled ``comm.gather/scatter`` of per-grain tuples (the way
+mpy sends its force messages) 0.44 / 0.18 ms; ``mpy.sendCommand`` (a command string the worker
+executes, a pickled reply; it only reaches workers waiting in mpy's command loop, i.e. between
+``mpirun`` calls, and that loop polls every 1 ms) 14 / 6 ms. sendCommand is used for what happens once
+per chunk of LBM steps: the grains' states for the steady-state test, the DEM step of the current
+contacts, the overlaps at a stage end.
 
 Between ``mpirun`` calls the master holds only the walls (mpy erases the workers' bodies on the
 master); :meth:`MpiPsmEngine.merge` brings the whole scene back (``mpy.mergeScene``) for a snapshot or a
@@ -41,8 +44,7 @@ import numpy as np
 
 from yade import mpy
 
-from .dem_step import stable_step
-from .yade import PsmEngine
+from .yade import PsmEngine, stable_dem_step
 
 MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
 comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split once, the same ranks)
@@ -394,33 +396,12 @@ def local_states():
 
 
 def local_contacts(young, poisson, v_design):
-    """The stable DEM step of the grains this worker owns (fluidise.dem_step.stable_step): every real
-    contact of an owned grain adds its stiffness to that grain (a contact with a grain of another
-    worker or with a wall counts as index -1 on the other side, as walls do in the serial step)."""
+    """The stable DEM step of the grains this worker owns (fluidise.yade.stable_dem_step): every real
+    contact of an owned grain adds its stiffness to that grain (one with a grain of another worker or
+    with a wall counts as -1 on the other side, as walls do in the serial step)."""
     from yade import O
     ids = _worker.own()
-    if not ids:
-        return float("inf")
-    index = {b: k for k, b in enumerate(ids)}
-    i, j, nrm, kn, ks = [], [], [], [], []
-    for it in O.interactions:
-        if not it.isReal:
-            continue
-        a, b = index.get(it.id1, -1), index.get(it.id2, -1)
-        if a < 0 and b < 0:
-            continue
-        n = it.geom.normal
-        i.append(a)
-        j.append(b)
-        nrm.append((n[0], n[1], n[2]))
-        kn.append(it.phys.kn)
-        ks.append(it.phys.ks)
-    bodies = [O.bodies[b] for b in ids]
-    mass = np.array([b.state.mass for b in bodies])
-    inertia = np.array([b.state.inertia[0] for b in bodies])
-    radius = np.array([b.shape.radius for b in bodies])
-    contacts = dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks))
-    return stable_step(mass, inertia, radius, contacts, young, poisson, v_design)
+    return stable_dem_step(O, ids, young, poisson, v_design) if ids else float("inf")
 
 
 def local_overlaps():

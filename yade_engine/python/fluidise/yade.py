@@ -256,3 +256,38 @@ def strip_subdomains(O):
         if b is not None and b.subdomain != 0:
             b.subdomain = 0
     return len(gone)
+
+
+def contact_state(O, ids):
+    """Arrays of the real contacts of the scene ``O`` (body indices into ids, -1 for walls and bodies not in
+    ids) and their overlaps / d."""
+    index = {b: k for k, b in enumerate(ids)}
+    i, j, nrm, kn, ks, ov = [], [], [], [], [], []
+    radius = [O.bodies[b].shape.radius for b in ids]
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        a, b = index.get(it.id1, -1), index.get(it.id2, -1)
+        n = it.geom.normal
+        i.append(a)
+        j.append(b)
+        nrm.append((n[0], n[1], n[2]))
+        kn.append(it.phys.kn)
+        ks.append(it.phys.ks)
+        d = (radius[a] if a >= 0 else 0.0) + (radius[b] if b >= 0 else 0.0)
+        if a < 0 or b < 0:
+            d *= 2.0  # a wall contact: the grain's diameter
+        ov.append(it.geom.penetrationDepth / d if d > 0 else 0.0)
+    return dict(i=i, j=j, normal=np.array(nrm).reshape(-1, 3), kn=np.array(kn), ks=np.array(ks),
+                overlap_d=np.array(ov))
+
+
+def stable_dem_step(O, ids, young, poisson, v_design=0.0):
+    """fluidise.dem_step.stable_step [s] of the bodies ``ids`` of the scene ``O`` with their current real
+    contacts (Hertz-Mindlin kn, ks) and a design impact at ``v_design`` [m/s]."""
+    from .dem_step import stable_step
+    bodies = [O.bodies[b] for b in ids]
+    mass = np.array([b.state.mass for b in bodies])
+    inertia = np.array([b.state.inertia[0] for b in bodies])
+    radius = np.array([b.shape.radius for b in bodies])
+    return stable_step(mass, inertia, radius, contact_state(O, ids), young, poisson, v_design)

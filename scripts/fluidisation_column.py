@@ -594,10 +594,10 @@ def run(a):
         st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
         est = estimate(p, st.geometry)
         print("[column] preset %s: %d grains, d %.3g-%.3g mm, box %.4g mm wide, dx %.4g mm, lattice %s, "
-              "dt_LBM %.3g s, n_sub <= %d (P-wave bound); estimated memory %.2f GB, run time <= %.2f h"
-              % (p["preset"], p["n_grains"], st.curve.d_min * 1e3, st.curve.d_max * 1e3, st.geometry.L * 1e3,
-                 st.geometry.dx * 1e3, est["lattice"], est["dt_lbm"], est["n_sub"], est["memory_GB"],
-                 est["hours_max"]), file=sys.stderr, flush=True)
+              "dt_LBM %.3g s, n_sub ~%d (%s step; the P-wave bound needs %d); estimated memory %.2f GB, run time "
+              "<= %.2f h" % (p["preset"], p["n_grains"], st.curve.d_min * 1e3, st.curve.d_max * 1e3, st.geometry.L * 1e3,
+                             st.geometry.dx * 1e3, est["lattice"], est["dt_lbm"], est["n_sub"], p["dem_step"],
+                             est["n_sub_pwave"], est["memory_GB"], est["hours_max"]), file=sys.stderr, flush=True)
         if _MPI is not None:
             print(_MPI.estimate_note(p["n_grains"], st.geometry.cells, est), file=sys.stderr, flush=True)
         if p["preset"] == "paper" and not a["yes"]:

@@ -9,6 +9,7 @@
 #include "snapshot/SnapshotIO.hpp"
 #include "yade_engine/SnapshotArrays.hpp"
 #ifdef FLUIDISE_HAVE_COUPLER
+#include "lbm/SolverParams.hpp"
 #include "lbm/Units.hpp"
 #include "yade_engine/Coupler.hpp"
 #endif
@@ -195,6 +196,8 @@ PYBIND11_MODULE(_fluidise, m) {
 #ifdef FLUIDISE_HAVE_COUPLER
     m.def("lbm_time_step", &lbm::Units::dtFromTau, py::arg("tau"), py::arg("nu"), py::arg("dx"),
           "LBM step dt = (tau - 1/2) dx^2 / (3 nu) [s] (lbm::Units::dtFromTau; ValueError if tau <= 1/2).");
+    m.def("mach_limit", [] { return lbm::SolverParams{}.machLimit; },
+          "The lattice's Mach limit u_max / c_s (lbm::SolverParams::machLimit; beyond it a step throws).");
     m.def("substeps", &Coupler::substepsFor, py::arg("dt_lbm"), py::arg("dt_dem"),
           "DEM steps per LBM step n_sub (Coupler::substepsFor: round, never lengthening the DEM step).");
     py::class_<CouplerParams>(m, "CouplerParams", "Parameters of the coupled fluid (SI units)")

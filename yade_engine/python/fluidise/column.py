@@ -137,21 +137,45 @@ def lbm_time_step(p, dx):
     return _fluidise.lbm_time_step(p["tau"], p["nu_f"], dx)
 
 
+def design_speed(dx, dt_lbm):
+    """The fastest speed a coupled run can reach without stopping [m/s]: the lattice's Mach limit x c_s
+    (the same as Coupler.speed_limit, without building a lattice)."""
+    return _fluidise.mach_limit() / math.sqrt(3.0) * dx / dt_lbm
+
+
 def estimate(p, geo):
-    """Memory and run-time estimate printed before starting (rates measured on the 2-core VM; the DEM
-    step is taken as the P-wave bound, an upper bound of the cost: the stiffness step is longer)."""
+    """Memory and run-time estimate printed before starting (rates measured on the 2-core VM). The wet
+    DEM step is the stiffness rule's design impact on the smallest grain, shortened by the settled
+    contacts' own stiffness: sum of their stiffnesses K_c = 1.56 k_impact at E = 0.3 MPa (the demo's
+    measured n_sub 6-7 against 4 from the impact alone), scaled as E^(-2/15) (a static Hertz contact's
+    stiffness grows as E^(2/3), the impact's as E^(4/5)); the P-wave bound is given beside it."""
+    from .dem_step import stable_step
     curve = sieve_curve(p)
     dt_lbm = lbm_time_step(p, geo.dx)
-    dt_dem = p["dem_dt_safety"] * pwave_time_step(curve.d_min, p["rho_s"], p["young"])
+    r = 0.5 * curve.d_min
+    m = p["rho_s"] * 4.0 / 3.0 * math.pi * r ** 3
+    none = dict(i=[], j=[], normal=[], kn=[], ks=[])
+
+    def step(v):
+        if p["dem_step"] == "pwave":
+            return p["dem_dt_safety"] * pwave_time_step(curve.d_min, p["rho_s"], p["young"])
+        return p["dem_dt_safety"] * stable_step([m], [0.4 * m * r * r], [r], none, p["young"], p["poisson"], v)
+
+    contacts = 1.0 if p["dem_step"] == "pwave" else math.sqrt(1.0 + 1.56 * (p["young"] / 3e5) ** (-2.0 / 15.0))
+    dt_wet = min(step(design_speed(geo.dx, dt_lbm)) / contacts, dt_lbm)
+    dt_dry = step(math.sqrt(2 * p["g"] * (2.2 * geo.h_bed_est + 2 * curve.d_max)))
     cells = geo.cells
     mem = cells * (2 * 19 * 8 + 2 * (4 + 8) + 8 + 1) + p["n_grains"] * 3000
-    n_sub = _fluidise.substeps(dt_lbm, min(dt_dem, dt_lbm))
+    n_sub = _fluidise.substeps(dt_lbm, dt_wet)
+    n_pwave = _fluidise.substeps(dt_lbm, min(dt_lbm, p["dem_dt_safety"] * pwave_time_step(curve.d_min, p["rho_s"],
+                                                                                          p["young"])))
     lbm_steps = (len(p["stages"]) + 1) * p["stage_max_time"] / dt_lbm
     t_lbm = lbm_steps * cells / 9e6                      # ~9 MLUPS for a packed bed, 2 threads
     t_dem = lbm_steps * n_sub * p["n_grains"] / 1.2e6    # ~1.2e6 grain-steps/s (YADE, 1 thread)
-    t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dem * p["n_grains"] / 1.2e6  # dry equilibria end at ~1/4 of the cap
+    t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dry * p["n_grains"] / 1.2e6  # dry equilibria end at ~1/4 of the cap
     return dict(memory_GB=mem / 1e9, lattice="%dx%dx%d" % (geo.n_lat, geo.n_lat, cells // geo.n_lat ** 2),
-                dt_lbm=dt_lbm, n_sub=n_sub, lbm_steps_max=int(lbm_steps), hours_max=(t_lbm + t_dem + t_dry) / 3600)
+                dt_lbm=dt_lbm, n_sub=n_sub, n_sub_pwave=n_pwave, lbm_steps_max=int(lbm_steps),
+                hours_max=(t_lbm + t_dem + t_dry) / 3600)
 
 
 # ---- the run's state --------------------------------------------------------------------------

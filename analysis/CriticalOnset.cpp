@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "CriticalOnset.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -46,11 +47,13 @@ std::optional<Crossing> findCrossing(const std::vector<SnapshotRow>& series, std
 }
 
 std::optional<TrendOnset> findTrend(const std::vector<SnapshotRow>& series, std::size_t g,
-                                    const std::vector<std::optional<double>>& ratio, double fitBelow) {
+                                    const std::vector<std::optional<double>>& ratio, double fitBelow,
+                                    std::size_t failed) {
+    auto valid = [&](std::size_t s) { return ratio[s] && std::isfinite(*ratio[s]); };
     std::optional<std::size_t> kMin;
-    for (std::size_t s = 1; s < series.size(); ++s)
-        if (ratio[s] && std::isfinite(*ratio[s]) && (!kMin || *ratio[s] < *ratio[*kMin])) kMin = s;
-    if (!kMin) return std::nullopt;
+    for (std::size_t s = 1; s < std::min(failed, series.size()); ++s)
+        if (valid(s) && (!kMin || *ratio[s] < *ratio[*kMin])) kMin = s;
+    if (!kMin) return std::nullopt; // no snapshot before the failure (or none with a stress)
     TrendOnset t;
     t.stage = static_cast<int>(*kMin);
     t.file = series[*kMin].file;
@@ -90,6 +93,15 @@ void CriticalOnset::compute(const std::vector<SnapshotRow>& series, std::vector<
             sigma0.push_back(sg ? (*sg)[ax] : std::nan(""));
         }
     }
+    // The first failed snapshot: the bottom layer (on the floor) below the stress threshold, i.e. the bed
+    // has lifted off the floor. A lifted bed pressed against a top sieve keeps stress in its upper part,
+    // so the whole bed's ratio does not tell.
+    std::size_t failed = series.size();
+    for (std::size_t s = 1; s < series.size() && failed == series.size(); ++s) {
+        const auto& b = series[s].layers.empty() ? series[s].bed : series[s].layers.back();
+        const double s0 = sigma0.empty() ? std::nan("") : sigma0[n ? n - 1 : n];
+        if (b.sigma && s0 != 0.0 && std::isfinite(s0) && (*b.sigma)[series[s].axis] / s0 < params_.sigmaRatio) failed = s;
+    }
     for (std::size_t g = 0; g <= n; ++g) {
         std::vector<std::optional<double>> R, Ms, ratio;
         for (const auto& s : series) {
@@ -106,7 +118,7 @@ void CriticalOnset::compute(const std::vector<SnapshotRow>& series, std::vector<
         o.R = findCrossing(series, g, R, ratio, params_.R);
         o.Ms = findCrossing(series, g, Ms, ratio, params_.Ms);
         o.sigma = findCrossing(series, g, ratio, ratio, params_.sigmaRatio);
-        o.trend = findTrend(series, g, ratio, params_.fitBelow);
+        o.trend = findTrend(series, g, ratio, params_.fitBelow, failed);
         if (g < n) layers_.push_back(std::move(o));
         else bed_ = std::move(o);
     }

@@ -65,16 +65,16 @@ TEST(CriticalOnset, NoCrossingAndExplicitSigma0) {
     EXPECT_NEAR(c.getLayers()[0].sigma->stageInterp, 0.0, 1e-12);
 }
 
-// Reference: Terzaghi's line sigma'/sigma'0 = 1 - i / i_cr with i_cr = 1.05 at i = 0.3, 0.6, 0.9, 1.0 (all
-// below 0.95, so all fitted), then a stage pressed against the top sieve (i = 1.2, ratio 0.2, above the
-// lowest): the onset state is the lowest-ratio stage (4) and the zero of the least-squares line through
-// stages 1..4, exact data, is i_cr to 1e-12.
+// Reference: Terzaghi's line sigma'/sigma'0 = 1 - i / i_cr with i_cr = 1.05 at i = 0.3, 0.6, 0.9, 0.95 (all
+// below 0.95 and above the failure threshold 0.05, so all fitted), then a stage pressed against the top
+// sieve (i = 1.2, ratio 0.2, above the lowest): the onset state is the lowest-ratio stage (4) and the zero
+// of the least-squares line through stages 1..4, exact data, is i_cr to 1e-12.
 TEST(CriticalOnset, TrendLineGivesTheCriticalGradient) {
     const double icr = 1.05;
     auto line = [&](double i) { return 100.0 * (1 - i / icr); };
     std::vector<SnapshotRow> series{stage("h.h5", 0, 1.2, 0.8, 100.0, 0.0), stage("a.h5", 1, 1.2, 0.8, line(0.3), 0.3),
                                     stage("b.h5", 2, 1.1, 0.8, line(0.6), 0.6), stage("c.h5", 3, 1.0, 0.8, line(0.9), 0.9),
-                                    stage("d.h5", 4, 0.9, 0.7, line(1.0), 1.0), stage("e.h5", 5, 0.8, 0.6, 20.0, 1.2)};
+                                    stage("d.h5", 4, 0.9, 0.7, line(0.95), 0.95), stage("e.h5", 5, 0.8, 0.6, 20.0, 1.2)};
     CriticalOnset c;
     c.compute(series);
     const auto& t = c.getBed().trend;
@@ -83,6 +83,17 @@ TEST(CriticalOnset, TrendLineGivesTheCriticalGradient) {
     EXPECT_EQ(t->file, "d.h5");
     EXPECT_EQ(t->points, 4);   // stages 1..4, all below 0.95
     EXPECT_NEAR(*t->iCr, icr, 1e-12);
+    // A failed stage (the bottom layer's ratio 0.01 < 0.05: the bed lifted off the floor) after stage 3 ends
+    // the search: the onset state is stage 3 and the line through stages 1..3 still gives i_cr exactly;
+    // with the failed point in the fit the zero would move to ~1.2.
+    std::vector<SnapshotRow> lifted{stage("h.h5", 0, 1.2, 0.8, 100.0, 0.0), stage("a.h5", 1, 1.2, 0.8, line(0.3), 0.3),
+                                    stage("b.h5", 2, 1.1, 0.8, line(0.6), 0.6), stage("c.h5", 3, 1.0, 0.8, line(0.9), 0.9),
+                                    stage("f.h5", 4, 0.5, 0.4, 1.0, 1.5), stage("g.h5", 5, 0.6, 0.5, 0.5, 1.6)};
+    c.compute(lifted);
+    ASSERT_TRUE(c.getBed().trend && c.getBed().trend->iCr);
+    EXPECT_EQ(c.getBed().trend->stage, 3);
+    EXPECT_EQ(c.getBed().trend->points, 3);
+    EXPECT_NEAR(*c.getBed().trend->iCr, icr, 1e-12);
     // A rising ratio (no trend) gives the onset state but no i_cr.
     std::vector<SnapshotRow> flat{stage("h.h5", 0, 1.2, 0.8, 100.0, 0.0), stage("a.h5", 1, 1.2, 0.8, 90.0, 0.3),
                                   stage("b.h5", 2, 1.2, 0.8, 92.0, 0.6)};

@@ -39,7 +39,8 @@ def sigma_ratio(series):
 def onset(series, meta):
     """The measured onset, as ``fluidise analyse --critical`` defines it (analysis/CriticalOnset.hpp, the
     one definition): ``i_cr`` the zero of the least-squares line through the bed's sigma'_zz/sigma'_zz0
-    against i_hyd before failure, ``stage`` the onset state (the last stage before the bed lifts); also
+    against i_hyd before failure, ``stage`` the onset state (the last stage before the bed lifts off the
+    floor: the bottom layer's sigma'/sigma'0 still >= 0.05); also
     the crossing of sigma'/sigma'0 = 0.05 (None if a bed pressed against the top sieve never gets
     there) and the i_hyd where the bed's R falls below 1."""
     bed = series.get("critical", {}).get("bed", {})
@@ -143,7 +144,8 @@ def summary_text(sm):
         "%-38s %10s   %d" % ("Z50 at onset (bed)", _fmt(sm["bed"]["Z50_onset"], "%.1f"), p["Z50_onset"]),
         "%-38s %10s   %.3g" % ("void-ratio homogeneity S2 at rest", _fmt(sm["bed"]["S2_rest"], "%.3g"), p["S2"]),
         "%-38s %10s" % ("  the same without the top layer", _fmt(sm["bed"]["S2_rest_below_top"], "%.3g")),
-        "(onset state: %s, i_o = %s, the last stage before the bed lifts)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])),
+        "(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
+        "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])),
         "",
         "layers: " + sm["layer_note"],
     ]

@@ -3,7 +3,9 @@
 base case (the demo preset), each run to its end, then one table, one figure and a conclusion.
 
 usage: /usr/bin/python3 scripts/column_convergence.py OUT [--only NAME,...] [--list] [--report]
-           [--yade yade] [--jobs 2]
+           [--reanalyse] [--yade yade] [--jobs 2]
+(--report: the table, figure and conclusion of what has finished; --reanalyse: first the analysis and
+the summary of every finished run again, with the current code)
 
 Resumable: a run with a summary is done; a run with a checkpoint continues with --resume; any other is
 started again from scratch. Runs that change only the wet stages (lattice, fluid model, wet damping)
@@ -167,6 +169,29 @@ def rest_z(d, meta):
     return json.loads(r.stdout)["snapshots"][0]["bed"].get("Z")
 
 
+def reanalyse(out, name):
+    """Re-run `fluidise analyse` and the column report of a finished run with the current code (the
+    runs of a long study may span several versions of the analysis)."""
+    d = run_dir(out, name)
+    with open(os.path.join(d, "checkpoint", "meta.json")) as f:
+        meta = json.load(f)
+    if meta["completed"] < len(meta["params"]["stages"]):
+        return
+    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+    plan = meta["bed"]["plan"]
+    base = [exe, "analyse"] + meta["snapshots"] + ["--reference", meta["snapshots"][0], "--layers", str(plan["layers"]),
+                                                  "--exclude-bottom", repr(plan["boundary"])]
+    for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
+        r = subprocess.run(base + extra + [os.path.join(d, target)], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise SystemExit("%s: fluidise analyse failed: %s" % (name, r.stderr.strip()))
+    from fluidise import column_report
+    with open(os.path.join(d, "series.json")) as f:
+        series = json.load(f)
+    sys.stderr.flush()
+    column_report.write(d, series, meta, meta.get("paper") or {}, cli=exe)
+
+
 def spread(rows, key):
     vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get("complete") and r.get(key) is not None]
     return (max(vals) - min(vals)) if len(vals) >= 2 else None
@@ -303,7 +328,7 @@ def main(argv):
         print(__doc__)
         return 0 if argv else 2
     out = argv[0]
-    only, yade, jobs, listing, report_only = None, "yade", 2, False, False
+    only, yade, jobs, listing, report_only, again = None, "yade", 2, False, False, False
     it = iter(argv[1:])
     for tok in it:
         if tok == "--only":
@@ -316,6 +341,8 @@ def main(argv):
             listing = True
         elif tok == "--report":
             report_only = True
+        elif tok == "--reanalyse":
+            report_only = again = True
         else:
             print("column_convergence: unknown argument %r (see --help)" % tok, file=sys.stderr)
             return 2
@@ -329,6 +356,10 @@ def main(argv):
         for r in RUNS:
             print("%-14s %-12s %-14s %s" % (r[0], r[1], r[2], state(out, r[0])))
         return 0
+    if again:
+        for run in RUNS:
+            if state(out, run[0]) == "done" and os.path.exists(os.path.join(run_dir(out, run[0]), "summary.json")):
+                reanalyse(out, run[0])
     if not report_only:
         for run in RUNS:
             if only and run[0] not in only:

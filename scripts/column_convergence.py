@@ -126,11 +126,15 @@ def record(out, run):
     d = run_dir(out, name)
     path = os.path.join(d, "summary.json")
     meta_path = os.path.join(d, "checkpoint", "meta.json")
+    row = dict(name=name, ladder=ladder, value=value, dry_from=dry_from or "")
     if not os.path.exists(meta_path):
+        stopped = stop_reason(d + ".log")
+        if stopped:  # a run that stopped with a diagnostic is a result too (it says the setting fails)
+            row.update(complete=False, stopped=stopped, cpu_total=0.0, wall_total=0.0, steady="-")
+            return row
         return None
     with open(meta_path) as f:
         meta = json.load(f)
-    row = dict(name=name, ladder=ladder, value=value, dry_from=dry_from or "")
     rows = meta["rows"]
     wall_wet = sum(r["wall"] for r in rows)
     row.update(wall_total=meta.get("wall_dry", 0.0) + wall_wet, wall_dry=meta.get("wall_dry", 0.0), wall_wet=wall_wet,
@@ -156,6 +160,19 @@ def record(out, run):
     else:
         return None  # still running (or killed): not a result yet
     return row
+
+
+def stop_reason(log):
+    """The diagnostic of a run that stopped (its '[column] stopped' / 'error' line and the solver's), or None."""
+    if not os.path.exists(log):
+        return None
+    with open(log, errors="replace") as f:
+        lines = f.read().splitlines()
+    found = [l for l in lines if l.startswith("[column] stopped") or l.startswith("[column] error")]
+    if not found:
+        return None
+    solver = [l for l in lines if l.startswith("RuntimeError:") or l.startswith("lbm:")]
+    return (solver[-1] if solver else found[-1]).replace("|", "/")[:200]
 
 
 def rest_z(d, meta):
@@ -230,6 +247,10 @@ def report(out):
     lines = ["| run | varied | value | " + " | ".join(lab for _, lab, _ in QUANTITIES) +
              " | CPU [min] | wall [min] | steady |", "|" + "---|" * (len(QUANTITIES) + 6)]
     for r in rows:
+        if r.get("stopped"):
+            lines.append("| %s | %s | %s | stopped: %s |%s" % (r["name"], r["ladder"], ladder_value(r, r["ladder"]),
+                                                             r["stopped"], " |" * (len(QUANTITIES) + 2)))
+            continue
         cells = []
         for k, _, fmt in QUANTITIES:
             v = r.get(k)
@@ -274,14 +295,15 @@ def conclusion(rows, spreads):
                         continue
                     dv = r[k] - b[k]
                     parts.append("%s %s%s" % (lab, fmt % dv, "" if abs(dv) <= spreads[k] else " (outside)"))
+            stops = ["%s stopped (%s)" % (r["value"], r["stopped"]) for r in alt if r.get("stopped")]
             out.append("- %s (%s against the base): %s" % (ladder, ", ".join(str(r["value"]) for r in alt),
-                                                        "; ".join(parts) or "no comparable values"))
+                                                        "; ".join(parts + stops) or "no comparable values"))
             continue
         parts = []
         for k, lab, fmt in QUANTITIES:
             if spreads.get(k) is None or ref.get(k) is None or k == "overlap_max_d":
                 continue
-            ok = [r for r in rung if r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
+            ok = [r for r in rung if not r.get("stopped") and r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
             cheapest = min(ok, key=lambda r: r["cpu_total"]) if ok else None
             parts.append("%s: %s" % (lab, "%s (%.0f CPU min)" % (ladder_value(cheapest, ladder), cheapest["cpu_total"] / 60)
                                      if cheapest else "none"))

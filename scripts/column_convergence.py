@@ -17,8 +17,10 @@ OUT/PAUSE holds the ladder between two runs until it is removed.
 The conclusion: for each quantity, the seed spread (max - min over the seeds of the base case) is the
 noise; within each ladder (stiffness, resolution, bed size, ...) the reference is the stiffest / finest
 / largest run that finished, and the cheapest setting whose value lies within the seed spread of the
-reference is named, quantity by quantity. Cost is the run's CPU time (all threads; on a shared machine
-the wall time also measures the neighbours), reported next to its wall time.
+reference is named, quantity by quantity. Cost is the run's work (DEM grain-steps and lattice cell
+updates) at the rates of the idle machine (US_PER_GRAIN_STEP, LATTICE_CELLS_PER_S): on a shared machine
+both the wall and the CPU time also measure the neighbours (OpenMP threads spin while they wait); the
+measured CPU and wall times are reported beside it.
 """
 import csv
 import json
@@ -145,6 +147,7 @@ def record(out, run):
                steady="".join("y" if r["steady"] else "n" for r in rows),
                dry_reached=all(x.get("reached") for x in meta["dry"]),
                overlap_max_d=max(r["overlap_max_d"] for r in rows), porosity=meta["bed"]["porosity"],
+               **work(meta),
                i_cr_terzaghi=meta["bed"]["i_cr_terzaghi"], layers=meta["bed"]["plan"]["layers"])
     if os.path.exists(path):
         with open(path) as f:
@@ -160,6 +163,31 @@ def record(out, run):
     else:
         return None  # still running (or killed): not a result yet
     return row
+
+
+# Rates of an idle 2-core machine (measured 15 Dec 2026): YADE's Hertz-Mindlin step 1.6 us per grain-step
+# (scripts/bench_coupling.sh, 2000 grains, -j2); the lattice 34 MLUPS (lbm-bench PSM bed, 2 threads) and
+# the sphere mapping as long again (the coupled split of bench_coupling: mapping 21 ms, LBM 23 ms per step).
+US_PER_GRAIN_STEP = 1.6
+LATTICE_CELLS_PER_S = 34e6 / 2
+
+
+def work(meta):
+    """The run's work, independent of what else ran on the machine: DEM grain-steps (dry stages from their
+    simulated time and last DEM step; coupled stages from their LBM steps x n_sub) and lattice cell
+    updates, and the minutes they cost at the idle machine's rates above."""
+    n = len(meta["ids"])
+    dry = sum(d["time"] / d["dt"] for d in meta["dry"] if d.get("dt"))
+    wet, prev, updates = 0.0, 0, 0.0
+    cells = meta["geometry"]["cells"]
+    for r in meta["rows"]:
+        steps = r["lbm_steps"] - prev
+        prev = r["lbm_steps"]
+        wet += steps * r["n_sub"]
+        updates += steps * cells
+    grain_steps = n * (dry + wet)
+    return dict(grain_steps=grain_steps, cell_updates=updates,
+                model_minutes=(grain_steps * US_PER_GRAIN_STEP * 1e-6 + updates / LATTICE_CELLS_PER_S) / 60)
 
 
 def stop_reason(log):
@@ -245,11 +273,11 @@ def report(out):
     spreads = {k: spread(rows, k) for k, _, _ in QUANTITIES}
     base = next((r for r in rows if r["name"] == "base"), None)
     lines = ["| run | varied | value | " + " | ".join(lab for _, lab, _ in QUANTITIES) +
-             " | CPU [min] | wall [min] | steady |", "|" + "---|" * (len(QUANTITIES) + 6)]
+             " | cost [min] | CPU [min] | wall [min] | steady |", "|" + "---|" * (len(QUANTITIES) + 7)]
     for r in rows:
         if r.get("stopped"):
             lines.append("| %s | %s | %s | stopped: %s |%s" % (r["name"], r["ladder"], ladder_value(r, r["ladder"]),
-                                                             r["stopped"], " |" * (len(QUANTITIES) + 2)))
+                                                             r["stopped"], " |" * (len(QUANTITIES) + 3)))
             continue
         cells = []
         for k, _, fmt in QUANTITIES:
@@ -259,9 +287,9 @@ def report(out):
             if v is not None and ref and r is not ref and ref.get(k) is not None and k != "overlap_max_d":
                 cell += " (%+.3g)" % (v - ref[k])
             cells.append(cell)
-        lines.append("| %s | %s | %s | %s | %.1f | %.1f | %s |" % (
-            r["name"], r["ladder"], ladder_value(r, r["ladder"]), " | ".join(cells), r["cpu_total"] / 60,
-            r["wall_total"] / 60, r["steady"]))
+        lines.append("| %s | %s | %s | %s | %.1f | %.1f | %.1f | %s |" % (
+            r["name"], r["ladder"], ladder_value(r, r["ladder"]), " | ".join(cells), r["model_minutes"],
+            r["cpu_total"] / 60, r["wall_total"] / 60, r["steady"]))
     lines += ["", "Differences in brackets are to the ladder's reference: the stiffest / finest / largest run of the "
               "stiffness, resolution and bed-size ladders, the base case for the seeds and the other choices. Seed spread (max - min over %d seeds): %s" % (
         sum(1 for r in rows if r["ladder"] == "seed"),
@@ -304,8 +332,8 @@ def conclusion(rows, spreads):
             if spreads.get(k) is None or ref.get(k) is None or k == "overlap_max_d":
                 continue
             ok = [r for r in rung if not r.get("stopped") and r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
-            cheapest = min(ok, key=lambda r: r["cpu_total"]) if ok else None
-            parts.append("%s: %s" % (lab, "%s (%.0f CPU min)" % (ladder_value(cheapest, ladder), cheapest["cpu_total"] / 60)
+            cheapest = min(ok, key=lambda r: r["model_minutes"]) if ok else None
+            parts.append("%s: %s" % (lab, "%s (%.0f min)" % (ladder_value(cheapest, ladder), cheapest["model_minutes"])
                                      if cheapest else "none"))
         out.append("- %s (reference %s = %s): %s" % (ladder, ref["name"], ladder_value(ref, ladder), "; ".join(parts)))
     return out
@@ -330,11 +358,11 @@ def figure(out, rows, spreads):
             if r.get(k) is None or ref is None or ref.get(k) is None:
                 continue
             y = abs(r[k] - ref[k]) / spreads[k]
-            ax.plot(r["cpu_total"] / 60, y, markers.get(r["ladder"], "o"), label=r["name"])
-            ax.annotate(r["name"], (r["cpu_total"] / 60, y), fontsize=6)
+            ax.plot(r["model_minutes"], y, markers.get(r["ladder"], "o"), label=r["name"])
+            ax.annotate(r["name"], (r["model_minutes"], y), fontsize=6)
         ax.axhline(1.0, color="k", ls="--", lw=0.8)
         ax.set_xscale("log")
-        ax.set_xlabel("run time [CPU min, both cores]")
+        ax.set_xlabel("cost [min on the idle 2-core machine]")
         ax.set_ylabel("|%s - reference| / seed spread" % lab, fontsize=8)
         ax.grid(alpha=0.3)
     for ax in list(axes.flat)[len(qs):]:

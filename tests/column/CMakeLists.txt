@@ -18,12 +18,17 @@ add_test(NAME column_resume_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py compare ${dir}/unbroken ${dir}/resumed)
 add_test(NAME column_from_packing
          COMMAND sh -c "rm -rf '${dir}/from-packing' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --packing '${dir}/unbroken/snapshots/00_hydrostatic.h5' --stop-after 0 --out '${dir}/from-packing' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_from_packing.py' '${dir}/unbroken' '${dir}/from-packing'")
+# The same column between frictionless walls: the one-dimensional Terzaghi reference (sigma'/sigma'0 =
+# 1 - i/i_cr per layer, i_cr within 15 %), which the production walls' silo effect does not allow.
+add_test(NAME column_frictionless
+         COMMAND sh -c "rm -rf '${dir}/frictionless' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --out '${dir}/frictionless' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py' '${dir}/frictionless' --frictionless")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
 set_tests_properties(column_from_packing PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
-set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing PROPERTIES
+set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing
+                     column_frictionless PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)

@@ -360,6 +360,13 @@ def figure(out, rows, spreads):
             y = abs(r[k] - ref[k]) / spreads[k]
             ax.plot(r["model_minutes"], y, markers.get(r["ladder"], "o"), label=r["name"])
             ax.annotate(r["name"], (r["model_minutes"], y), fontsize=6)
+        for ladder in NUMERIC_LADDERS:  # the base as the first rung of a ladder whose reference is another run
+            ref = reference_of(rows, ladder)
+            if base is None or ref is None or ref is base or ref.get(k) is None or base.get(k) is None:
+                continue
+            y = abs(base[k] - ref[k]) / spreads[k]
+            ax.plot(base["model_minutes"], y, markers.get(ladder, "o"), mfc="none")
+            ax.annotate("base vs %s" % ref["name"], (base["model_minutes"], y), fontsize=6)
         ax.axhline(1.0, color="k", ls="--", lw=0.8)
         ax.set_xscale("log")
         ax.set_xlabel("cost [min on the idle 2-core machine]")

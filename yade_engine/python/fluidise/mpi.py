@@ -307,12 +307,7 @@ class MpiPsmEngine(PsmEngine):
             loads[:, 3:6] = self.coupler.torques()
         comm.Iscatterv([np.ascontiguousarray(loads[where]).ravel(), counts * _LOAD, displs * _LOAD, MPI.DOUBLE],
                        np.empty(0), root=0).Wait()
-        t3 = time.perf_counter()
-        tm = self.timings
-        tm["gather"] += t1 - t0
-        tm["coupler"] += t2 - t1
-        tm["scatter"] += t3 - t2
-        tm["exchanges"] += 1
+        self._count_exchange(t0, t1, t2, time.perf_counter())
 
     def stable_step(self, young, poisson, v_design):
         """The workers' DEM step of their grains' current contacts (min over workers; fluidise.dem_step)."""

@@ -158,14 +158,17 @@ class PsmEngine:
         self.coupler.step(pos, vel, ang, self.radius, lbm_steps)
         t2 = time.perf_counter()
         self.scatter(self.coupler.forces(), self.coupler.torques() if self.torque else None)
-        t3 = time.perf_counter()
+        self._count_exchange(t0, t1, t2, time.perf_counter())
+        if self.progress is not None:
+            self.progress.update(self.O.iter, self.O.time, extra="Ma=%.3g" % self.coupler.max_mach())
+
+    def _count_exchange(self, t0, t1, t2, t3):
+        """Adds one exchange's gather (t0-t1), coupler (t1-t2) and scatter (t2-t3) wall times."""
         tm = self.timings
         tm["gather"] += t1 - t0
         tm["coupler"] += t2 - t1
         tm["scatter"] += t3 - t2
         tm["exchanges"] += 1
-        if self.progress is not None:
-            self.progress.update(self.O.iter, self.O.time, extra="Ma=%.3g" % self.coupler.max_mach())
 
     # -- YADE hook ---------------------------------------------------------------------------------
     def runner(self, dt_dem=None):

@@ -87,7 +87,8 @@ def state(out, name):
     if os.path.exists(os.path.join(d, "checkpoint", "meta.json")):
         with open(os.path.join(d, "checkpoint", "meta.json")) as f:
             meta = json.load(f)
-        stop = next((int(x[1]) for x in [r[5] for r in RUNS if r[0] == name] if x and x[0] == "--stop-after"), None)
+        extra = next(r[5] for r in RUNS if r[0] == name)
+        stop = int(extra[extra.index("--stop-after") + 1]) if "--stop-after" in extra else None
         if stop is not None and meta["completed"] >= stop:
             return "done"
         return "resume"

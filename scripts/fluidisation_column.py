@@ -268,7 +268,7 @@ def build_scene(st):
 
 
 def cloud_height(st):
-    return 2.2 * st.geometry.h_bed_est + 2 * st.curve.d_max
+    return st.geometry.cloud_height(st.curve.d_max)
 
 
 def cloud_grains(st, material):

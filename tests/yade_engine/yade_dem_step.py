@@ -21,7 +21,8 @@ import numpy as np
 from yade import utils
 from yade.wrapper import *  # noqa: F401,F403
 
-from fluidise.dem_step import pwave_time_step, stable_step
+from fluidise.dem_step import pwave_time_step
+from fluidise.yade import stable_dem_step
 
 E, NU, RHO, R, G = 70e9, 0.3, 2650.0, 0.2e-3, 9.81
 L = 12 * R
@@ -61,28 +62,13 @@ if not unb < 1e-2:
 newton.damping = 0.0
 
 
-def contacts():
-    index = {b: k for k, b in enumerate(ids)}
-    i, j, nrm, kn, ks = [], [], [], [], []
-    for it in O.interactions:
-        if it.isReal:
-            i.append(index.get(it.id1, -1))
-            j.append(index.get(it.id2, -1))
-            n = it.geom.normal
-            nrm.append((n[0], n[1], n[2]))
-            kn.append(it.phys.kn)
-            ks.append(it.phys.ks)
-    return dict(i=i, j=j, normal=np.array(nrm), kn=np.array(kn), ks=np.array(ks))
-
-
 def kinetic():
     return sum(0.5 * O.bodies[b].state.mass * O.bodies[b].state.vel.squaredNorm() +
                0.5 * O.bodies[b].state.inertia[0] * O.bodies[b].state.angVel.squaredNorm() for b in ids)
 
 
 bodies = [O.bodies[b] for b in ids]
-crit = stable_step([b.state.mass for b in bodies], [b.state.inertia[0] for b in bodies], [R] * len(ids), contacts(),
-                   E, NU)
+crit = stable_dem_step(O, ids, E, NU)  # the column's own rule (fluidise.yade), no design impact
 print("stiffness step sqrt(m/K) = %.4g s = %.1f x the P-wave bound %.4g s" % (crit, crit / pwave, pwave))
 if not crit > pwave:
     fail("the stiffness step %.3g s is not longer than the P-wave bound %.3g s" % (crit, pwave))

@@ -124,6 +124,10 @@ class Geometry:
         g.set_bed_height(h_bed, p["headroom"])
         return g
 
+    def cloud_height(self, d_max):
+        """Height of the deposition cloud [m]: ~2 estimated bed heights plus 2 d_max."""
+        return 2.2 * self.h_bed_est + 2 * d_max
+
     def set_bed_height(self, h_bed, headroom):
         """Top sieve at (1 + headroom) x the bed height (estimated, then the settled one), lattice 2 cells above."""
         n_top = int(math.ceil(h_bed * (1 + headroom) / self.dx)) + 2
@@ -163,7 +167,7 @@ def estimate(p, geo):
 
     contacts = 1.0 if p["dem_step"] == "pwave" else math.sqrt(1.0 + 1.56 * (p["young"] / 3e5) ** (-2.0 / 15.0))
     dt_wet = min(step(design_speed(geo.dx, dt_lbm)) / contacts, dt_lbm)
-    dt_dry = step(math.sqrt(2 * p["g"] * (2.2 * geo.h_bed_est + 2 * curve.d_max)))
+    dt_dry = step(math.sqrt(2 * p["g"] * geo.cloud_height(curve.d_max)))
     cells = geo.cells
     mem = cells * (2 * 19 * 8 + 2 * (4 + 8) + 8 + 1) + p["n_grains"] * 3000
     n_sub = _fluidise.substeps(dt_lbm, dt_wet)

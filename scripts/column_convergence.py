@@ -42,6 +42,7 @@ RUNS = [
     ("seed8", "seed", 8, {"seed": 8}, None, []),
     ("seed9", "seed", 9, {"seed": 9}, None, []),
     ("cells4", "cells_dmin", 4, {"cells_dmin": 4.0}, "base", []),
+    # TRT / Eq. 33 with the two-step mean load (the default with Eq. 33: alone it is unstable for free grains)
     ("trt_eq33", "fluid model", "TRT / Eq. 33", {"collision": "trt", "solid_operator": "solid-eq"}, "base", []),
     ("damping0", "wet damping", 0.0, {"damping_wet": 0.0}, "base", []),
     ("E3MPa", "young", 3e6, {"young": 3e6}, None, []),

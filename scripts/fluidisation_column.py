@@ -97,6 +97,8 @@ P = dict(
     tau=0.56,                 # relaxation time [-] (the seed paper's Ergun-calibrated value)
     collision="bgk",          # "bgk" (drag within 8 % of Ergun at tau 0.56, scripts/ergun_column.py) or "trt"
     solid_operator="nt",      # PSM operator: "nt" (Owen et al. Eq. 28, the paper's) or "solid-eq" (Eq. 33)
+    average_forces=None,      # grains get the mean load of the last two LBM steps (None: with solid-eq only,
+    #                         which is unstable for free grains without it; yade_engine/Coupler.hpp)
     cells_dmin=5.0,           # lattice cells across the smallest grain, at least (dx = L / ceil(L cells_dmin / d_min))
     sub_samples=8,            # sphere mapping sample columns per cell side (volume error 1.1e-3)
     plenum_dmax=2.0,          # free fluid below the floor, in d_max
@@ -377,7 +379,7 @@ def make_engine(st, dt_dem):
                        fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=g.dx,
                        bc=dict(x="walls", y="walls", z="periodic"), tau=p["tau"], collision=p["collision"],
                        solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
-                       sub_samples=p["sub_samples"])
+                       sub_samples=p["sub_samples"], average_forces=p.get("average_forces"))
     eng.attach(dt_dem=min(dt_dem, eng.dt_lbm))
     st.dt_dem = O.dt
     return eng

@@ -80,6 +80,7 @@ struct Coupler::Impl {
     lbm::LbmSolver solver;
     std::vector<double> lpos, lvel, lang, lrad; // lattice-unit copies of the particle arrays
     std::vector<double> forces, torques;        // SI
+    std::vector<double> prevF, prevT;           // lattice forces/torques of the step before (averageForces)
     bool warnedSmall = false;
     CouplerTimings timings;
     double seepageG = 0, seepageBottom = 0, seepageTop = 0; // SI; bounds snapped to cell faces
@@ -217,11 +218,37 @@ void Coupler::step(std::size_t n, const double* position, const double* velocity
     d.toLattice(n, position, velocity, angularVelocity, radius);
     d.solver.setParticles(n, d.lpos.data(), d.lvel.data(), d.p.torque ? d.lang.data() : nullptr, d.lrad.data());
     const auto t1 = Clock::now();
-    d.solver.run(lbmSteps);
+    if (d.p.averageForces) { // the loads of the step before the last one: this call's, or the last call's
+        if (lbmSteps > 1) {
+            d.solver.run(lbmSteps - 1);
+            d.prevF = d.solver.particleForces();
+            d.prevT = d.solver.particleTorques();
+        }
+        d.solver.run(1);
+        if (d.prevF.size() != 3 * n) { // no step before this one with these grains (first step, resume)
+            d.prevF = d.solver.particleForces();
+            d.prevT = d.solver.particleTorques();
+        }
+    } else {
+        d.solver.run(lbmSteps);
+    }
     const auto t2 = Clock::now();
 
-    const auto& fl = d.solver.particleForces();
-    const auto& tl = d.solver.particleTorques();
+    std::vector<double> meanF, meanT;
+    const std::vector<double>* flp = &d.solver.particleForces();
+    const std::vector<double>* tlp = &d.solver.particleTorques();
+    if (d.p.averageForces) {
+        meanF.resize(flp->size());
+        meanT.resize(tlp->size());
+        for (std::size_t k = 0; k < meanF.size(); ++k) meanF[k] = 0.5 * ((*flp)[k] + d.prevF[k]);
+        for (std::size_t k = 0; k < meanT.size(); ++k) meanT[k] = 0.5 * ((*tlp)[k] + d.prevT[k]);
+        d.prevF = *flp; // the last step's loads are the next call's step before
+        d.prevT = *tlp;
+        flp = &meanF;
+        tlp = &meanT;
+    }
+    const auto& fl = *flp;
+    const auto& tl = *tlp;
     d.forces.resize(3 * n);
     d.torques.assign(3 * n, 0.0);
     for (std::size_t k = 0; k < n; ++k) {
@@ -356,6 +383,8 @@ void Coupler::setState(const std::vector<double>& s) {
     if (s.empty()) throw std::invalid_argument("Coupler::setState: empty state");
     impl_->solver.setPopulations(s.data() + 1, s.size() - 1);
     impl_->solver.setStepCount(std::uint64_t(s[0]));
+    impl_->prevF.clear(); // averageForces: the first step after a restore has no step before it
+    impl_->prevT.clear();
 }
 
 } // namespace yade_engine

@@ -54,6 +54,13 @@ struct CouplerParams {
     //! grain that moved at all is re-sampled, exactly as a full re-mapping; lbm/README.md gives the force
     //! error of larger values.
     double remapTolerance = 0;
+    //! Hand out the mean hydrodynamic force and torque of the last two LBM steps instead of the last one
+    //! (waLBerla's practice for PSM coupling). Needed by the Eq. 33 operator: it leaves the fluid inside a
+    //! moving solid unrelaxed (its momentum j -> 2 rho v_p - j every step), so the force on a free grain
+    //! alternates in sign with amplitude ~2 rho_f v_p V; with the explicit coupling the grain-fluid mode
+    //! then grows by 1 + 2 rho_f / rho_s per LBM step whatever the resolution (lbm/README.md). The mean of
+    //! two steps cancels that mode. Eq. 28 relaxes the interior to v_p and needs no averaging.
+    bool averageForces = false;
 };
 
 //! Wall time spent inside Coupler::step, accumulated over calls [s].

@@ -232,6 +232,8 @@ PYBIND11_MODULE(_fluidise, m) {
         .def_readwrite("torque", &CouplerParams::torque)
         .def_readwrite("sub_samples", &CouplerParams::subSamples)
         .def_readwrite("remap_tolerance", &CouplerParams::remapTolerance)
+        .def_readwrite("average_forces", &CouplerParams::averageForces,
+                       "mean load of the last two LBM steps (needed by the Eq. 33 operator, Coupler.hpp)")
         .def_readwrite("threads", &CouplerParams::threads);
     py::class_<Coupler>(m, "Coupler", "PSM lattice-Boltzmann fluid: sphere arrays in, forces and torques out (SI)")
         .def(py::init<const CouplerParams&>())

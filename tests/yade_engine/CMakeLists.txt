@@ -2,6 +2,7 @@
 if(TARGET lbm)
   fluidise_add_gtest(coupler_tests SOURCES CouplerTest.cpp LIBS yade_engine LABELS "unit;coupling")
   fluidise_add_gtest(coupler_field_tests SOURCES CouplerFieldTest.cpp LIBS yade_engine LABELS "unit;coupling")
+  fluidise_add_gtest(free_sphere_tests SOURCES FreeSphereTest.cpp LIBS yade_engine LABELS "unit;coupling")
 endif()
 
 # `cmake --install` into a scratch prefix, then YADE's interpreter imports the installed package.

@@ -46,6 +46,8 @@ class PsmEngine:
       collision   "trt" (magic 3/16, default) or "bgk";  weighting: "tau" or "eps" (PSM B)
       solid_operator  "nt" (Eq. 28 of Owen et al. 2011, the seed paper's form) or "solid-eq" (Eq. 33,
                   the most accurate drag: Zick & Homsy -0.4 % vs -3.8 % at 16 cells per d) or "superposition"
+      average_forces  hand YADE the mean load of the last two LBM steps (default: with "solid-eq" only;
+                  Eq. 33 alone makes a free grain's load alternate and grow, Coupler.hpp)
       torque      compute hydrodynamic torques (switch off when rotations are blocked)
       threads     OpenMP threads of the fluid (default: $FLUIDISE_THREADS, else all processors; YADE's own
                   thread count, ``yade -j``, 1 by default, is not changed; YADE exports it as
@@ -58,7 +60,7 @@ class PsmEngine:
 
     def __init__(self, O, domain, fluid=None, resolution=None, bc=None, tau=0.56, collision="trt",
                  weighting="tau", solid_operator="nt", torque=True, bodies=None, gravity=None, progress=None,
-                 sub_samples=12, threads=None, remap_tolerance=0.0):
+                 sub_samples=12, threads=None, remap_tolerance=0.0, average_forces=None):
         if resolution is None or resolution <= 0:
             raise ValueError("PsmEngine: 'resolution' (lattice spacing dx in m) must be given and > 0")
         fluid = {**dict(rho=1000.0, nu=1e-6), **(fluid or {})}
@@ -73,6 +75,7 @@ class PsmEngine:
         p.collision, p.weighting, p.solid_operator, p.torque = collision, weighting, solid_operator, bool(torque)
         p.sub_samples = int(sub_samples)
         p.remap_tolerance = float(remap_tolerance)
+        p.average_forces = bool(solid_operator == "solid-eq" if average_forces is None else average_forces)
         p.threads = int(threads if threads is not None else os.environ.get("FLUIDISE_THREADS", "0") or 0)
         p.boundary = [bc["x"], bc["y"], bc["z"]]
         p.inlet_pressure, p.outlet_pressure = float(bc["inlet"]), float(bc["outlet"])

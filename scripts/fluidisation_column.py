@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """The fluidisation column: a saturated soil sample under a rising upward hydraulic gradient.
 
-usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|test] [--out DIR] [--yes]
+usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|reference|test] [--out DIR] [--yes]
            [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
            [--stop-after K] [--resume DIR] [--dry-from RUN_DIR] [--fields]
        mpiexec -n N yade -n -x scripts/fluidisation_column.py --mpi [options as above]   (N >= 2)
@@ -136,6 +136,14 @@ PRESETS = {
     # The seed paper's setting: 17,607 grains, E = 70 GPa, tau = 0.56, 5 cells per smallest grain (on the
     # default sieve curve: DESIGN.md gives no curve, and much coarser grains break Ma < 0.3, see psd_mm).
     "paper": dict(n_grains=17607, young=70e9, stage_max_time=0.3, dry_max_time=0.5, dry_check_steps=200000),
+    # The paper's column at the setting the convergence study names (issue 9, docs/convergence/): the paper's
+    # 17,607 grains, 12 d_max wide, 10 layers of >= 2 d_max above the floor's boundary layer, E = 30 MPa
+    # (Z at rest within the seed spread of the stiffest run; overlaps < 0.1 % of d), 5 cells per d_min,
+    # BGK tau 0.56 with Eq. 28, and stages 0.05 i_cr apart near i_cr (the onset state is the last stage
+    # before lift-off: stages 0.1 i_cr apart made it the noisiest quantity of the study). Longer stages
+    # than the demo's: the pressure signal needs ~4x longer to cross the 9x taller bed.
+    "reference": dict(n_grains=17607, young=3e7, stages=[0.25, 0.5, 0.75, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.25],
+                      stage_max_time=0.12, dry_max_time=1.5),
     # ctest: 600 grains in a column 5 d_max wide with the production walls (frictional, mu_wall 0.3), the
     # paper's layer rule (5 layers of >= 2 d_max above the floor's boundary layer), stages long enough to
     # become steady (0.1 s: the small column's discharge settles in 0.05-0.08 s).
@@ -602,8 +610,8 @@ def run(a):
                              est["n_sub_pwave"], est["memory_GB"], est["hours_max"]), file=sys.stderr, flush=True)
         if _MPI is not None:
             print(_MPI.estimate_note(p["n_grains"], st.geometry.cells, est), file=sys.stderr, flush=True)
-        if p["preset"] == "paper" and not a["yes"]:
-            print("[column] the paper preset is a long run: add --yes to start it", file=sys.stderr)
+        if p["preset"] in ("paper", "reference") and not a["yes"]:
+            print("[column] the %s preset is a long run: add --yes to start it" % p["preset"], file=sys.stderr)
             return 3
         dry = read_dry_state(st, a["dry_from"]) if a["dry_from"] else None
         os.makedirs(os.path.join(st.out, "snapshots"), exist_ok=True)

@@ -36,6 +36,17 @@ for k, (args, needle) in enumerate(cases):
     if not ok or written:
         failures.append(" ".join(args))
         print(err[-2000:])
+# The long presets print their size and estimate and wait for --yes: exit 3, nothing written.
+for preset, needle in (("paper", "preset paper: 17607 grains"), ("reference", "preset reference: 17607 grains")):
+    out = os.path.join(scratch, preset)
+    r = subprocess.run([yade, "-n", "-x", script, "--preset", preset, "--out", out], capture_output=True, text=True,
+                       timeout=300)
+    err = r.stdout + r.stderr
+    ok = r.returncode == 3 and needle in err and "run time <=" in err and "add --yes" in err and not os.path.exists(out)
+    print("%s  --preset %s without --yes -> exit %d" % ("ok  " if ok else "FAIL", preset, r.returncode))
+    if not ok:
+        failures.append("--preset " + preset)
+        print(err[-2000:])
 if failures:
     sys.exit("bad input not refused cleanly: %s" % "; ".join(failures))
 print("all bad inputs refused with exit 2 and nothing written")

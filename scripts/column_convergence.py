@@ -50,10 +50,11 @@ RUNS = [
     ("E30MPa", "young", 3e7, {"young": 3e7}, None, []),
     ("tall", "bed size", 7200, {"n_grains": 7200}, None, []),
     ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),
-    ("E300MPa_rest", "young (rest)", 3e8, {"young": 3e8}, None, ["--stop-after", "0"]),
+    # the stiffness ladder's stiffest rung, its rest state only (Z at rest, porosity, Terzaghi's i_cr)
+    ("E300MPa_rest", "young", 3e8, {"young": 3e8}, None, ["--stop-after", "0"]),
 ]
 BASE_VALUES = {"seed": 7, "cells_dmin": 5, "fluid model": "BGK / Eq. 28", "wet damping": 0.05, "young": 3e5,
-               "deposition": "mu = 0", "bed size": 2000, "young (rest)": 3e5}
+               "deposition": "mu = 0", "bed size": 2000}
 
 # quantities compared (summary.json paths) and how they are printed
 QUANTITIES = [
@@ -244,16 +245,18 @@ def spread(rows, key):
     return (max(vals) - min(vals)) if len(vals) >= 2 else None
 
 
-NUMERIC_LADDERS = ("young", "cells_dmin", "bed size", "young (rest)")
+NUMERIC_LADDERS = ("young", "cells_dmin", "bed size")
 
 
-def reference_of(rows, ladder):
-    """The reference of a ladder: its stiffest / finest / largest finished run (the base counts as its
-    first rung); for the seeds and for categorical choices (fluid model, damping, deposition) the base."""
+def reference_of(rows, ladder, key=None):
+    """The reference of a ladder: its stiffest / finest / largest finished run that has the quantity
+    ``key`` (the base counts as its first rung; a rest-state-only rung is the reference of the rest
+    quantities only); for the seeds and for categorical choices (fluid model, damping, deposition) the base."""
     base = next((r for r in rows if r["name"] == "base"), None)
     if ladder not in NUMERIC_LADDERS:
         return base
-    rung = [r for r in rows if r["ladder"] == ladder or (r["name"] == "base" and ladder != "young (rest)")]
+    rung = [r for r in rows if (r["ladder"] == ladder or r["name"] == "base") and not r.get("stopped")
+            and (key is None or r.get(key) is not None)]
     return max(rung, key=lambda r: ladder_value(r, ladder)) if rung else None
 
 
@@ -285,7 +288,7 @@ def report(out):
         for k, _, fmt in QUANTITIES:
             v = r.get(k)
             cell = "-" if v is None else fmt % v
-            ref = reference_of(rows, r["ladder"])
+            ref = reference_of(rows, r["ladder"], k)
             if v is not None and ref and r is not ref and ref.get(k) is not None and k != "overlap_max_d":
                 cell += " (%+.3g)" % (v - ref[k])
             cells.append(cell)
@@ -308,12 +311,12 @@ def report(out):
 def conclusion(rows, spreads):
     out = ["Conclusion (cheapest setting within the seed spread of the ladder's reference, per quantity):"]
     for ladder in ("young", "cells_dmin", "bed size", "fluid model", "wet damping", "deposition"):
-        ref = reference_of(rows, ladder) if ladder in NUMERIC_LADDERS else None
+        numeric = ladder in NUMERIC_LADDERS
         rung = [r for r in rows if r["ladder"] == ladder or r["name"] == "base"]
         if len(rung) < 2:
             out.append("- %s: not run yet" % ladder)
             continue
-        if ref is None:  # a categorical choice: is the alternative inside the base's noise?
+        if not numeric:  # a categorical choice: is the alternative inside the base's noise?
             alt = [r for r in rung if r["name"] != "base"]
             parts = []
             for k, lab, fmt in QUANTITIES:
@@ -329,15 +332,19 @@ def conclusion(rows, spreads):
             out.append("- %s (%s against the base): %s" % (ladder, ", ".join(str(r["value"]) for r in alt),
                                                         "; ".join(parts + stops) or "no comparable values"))
             continue
-        parts = []
+        parts, refs = [], []
         for k, lab, fmt in QUANTITIES:
-            if spreads.get(k) is None or ref.get(k) is None or k == "overlap_max_d":
+            ref = reference_of(rows, ladder, k)
+            if spreads.get(k) is None or ref is None or k == "overlap_max_d":
                 continue
+            if ref["name"] not in refs:
+                refs.append(ref["name"])
             ok = [r for r in rung if not r.get("stopped") and r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
             cheapest = min(ok, key=lambda r: r["model_minutes"]) if ok else None
             parts.append("%s: %s" % (lab, "%s (%.0f min)" % (ladder_value(cheapest, ladder), cheapest["model_minutes"])
                                      if cheapest else "none"))
-        out.append("- %s (reference %s = %s): %s" % (ladder, ref["name"], ladder_value(ref, ladder), "; ".join(parts)))
+        out.append("- %s (reference %s): %s" % (ladder, " / ".join("%s = %s" % (n, ladder_value(
+            next(r for r in rows if r["name"] == n), ladder)) for n in refs), "; ".join(parts)))
     return out
 
 
@@ -353,18 +360,18 @@ def figure(out, rows, spreads):
     nrow = int(math.ceil(len(qs) / ncol))
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.3 * nrow), squeeze=False)
     markers = {"seed": "o", "young": "s", "cells_dmin": "^", "bed size": "D", "fluid model": "v",
-               "wet damping": "<", "deposition": ">", "young (rest)": "x"}
+               "wet damping": "<", "deposition": ">"}
     for ax, (k, lab) in zip(axes.flat, qs):
         for r in rows:
-            ref = reference_of(rows, r["ladder"])
-            if r.get(k) is None or ref is None or ref.get(k) is None:
+            ref = reference_of(rows, r["ladder"], k)
+            if r.get(k) is None or ref is None:
                 continue
             y = abs(r[k] - ref[k]) / spreads[k]
             ax.plot(r["model_minutes"], y, markers.get(r["ladder"], "o"), label=r["name"])
             ax.annotate(r["name"], (r["model_minutes"], y), fontsize=6)
         for ladder in NUMERIC_LADDERS:  # the base as the first rung of a ladder whose reference is another run
-            ref = reference_of(rows, ladder)
-            if base is None or ref is None or ref is base or ref.get(k) is None or base.get(k) is None:
+            ref = reference_of(rows, ladder, k)
+            if base is None or ref is None or ref is base or base.get(k) is None:
                 continue
             y = abs(base[k] - ref[k]) / spreads[k]
             ax.plot(base["model_minutes"], y, markers.get(ladder, "o"), mfc="none")

@@ -11,7 +11,15 @@ For each run (its hydrostatic snapshot and its onset state, the layers of its an
   spheres is isostatic, Z = 6 on its non-rattlers);
 - whether the dry deposition reached its equilibrium tolerance;
 - the sliding fraction Sc at the onset state for sliding tolerances 1e-3 (the default), 1e-2, 5e-2 and
-  0.1 (Si >= 1 - tol counts as sliding), next to the paper's <= 0.10.
+  0.1 (Si >= 1 - tol counts as sliding), next to the paper's <= 0.10;
+- sliding against normal unloading: the grain-grain contacts of the onset state binned by f_n(onset) /
+  f_n(rest) (new contacts apart), with the share sliding in each bin; and a first-order estimate of the
+  tangential law's part: YADE's Hertz-Mindlin shear force is incremental (a normally unloaded contact
+  keeps its shear force), LIGGGHTS's (the paper's) is the current k_t times the accumulated tangential
+  displacement, so pure normal unloading scales it by (f_n / f_n,rest)^(1/3); Sc with every unloaded
+  contact's onset shear force scaled so is the paper's law for the same kinematics if all of the
+  tangential displacement was built before the unloading: a lower bound of Sc under that law (the truth
+  lies between it and Sc as run, which keeps every shear increment at full size).
 Prints Markdown (and writes it with -o, atomically).
 """
 import json
@@ -78,6 +86,56 @@ def diagnose(run):
     lines.append("| Sc bed | %s |" % " | ".join("%.3f" % sc[t]["bed"]["Sc"] for t in TOLERANCES))
     lines.append("| R bed | %s |" % " | ".join("%.3f" % sc[t]["bed"]["R"] for t in TOLERANCES))
     lines += ["", "paper: sliding <= 0.10 for i_hyd <= 1, R = 1 at onset", ""]
+    lines += unloading(snaps[0], snaps[k_on], TOLERANCES[0])
+    return lines
+
+
+def contacts(path):
+    """Grain-grain contacts of a snapshot: {(id1, id2): (f_n vector, f_t vector, mu)}."""
+    from fluidise import _fluidise
+    d = _fluidise.read_snapshot(path)
+    out = {}
+    for a, b, fn, ft, mu in zip(d["id1"], d["id2"], d["force_normal"], d["force_tangential"], d["friction"]):
+        if a >= 0 and b >= 0:
+            out[(min(a, b), max(a, b))] = (fn, ft, mu)
+    return out
+
+
+BINS = ((0.0, 0.25), (0.25, 0.5), (0.5, 0.75), (0.75, 1.0), (1.0, float("inf")))
+
+
+def unloading(rest_path, onset_path, tol):
+    """Markdown: sliding share of the onset contacts by their normal unloading since rest, and Sc with a
+    total-displacement (LIGGGHTS) tangential spring under the same unloading (see the module doc)."""
+    import numpy as np
+    rest, on = contacts(rest_path), contacts(onset_path)
+    counts = {b: [0, 0] for b in BINS + ("new",)}
+    sliding_now = sliding_scaled = 0
+    for key, (fn, ft, mu) in on.items():
+        fn_abs, ft_abs = np.linalg.norm(fn), np.linalg.norm(ft)
+        slides = fn_abs > 0 and ft_abs >= (1 - tol) * mu * fn_abs
+        scaled = ft_abs
+        if key in rest:
+            fn0, ft0, _ = rest[key]
+            ratio = fn_abs / np.linalg.norm(fn0) if np.linalg.norm(fn0) > 0 else float("inf")
+            b = next(b for b in BINS if b[0] <= ratio < b[1])
+            if ratio < 1:
+                scaled = ft_abs * ratio ** (1.0 / 3.0)
+        else:
+            b = "new"
+        counts[b][0] += 1
+        counts[b][1] += int(slides)
+        sliding_now += int(slides)
+        sliding_scaled += int(fn_abs > 0 and min(scaled, mu * fn_abs) >= (1 - tol) * mu * fn_abs)
+    n = max(len(on), 1)
+    lines = ["| f_n(onset) / f_n(rest) | share of contacts | sliding in the bin |", "|---|---|---|"]
+    for b in BINS + ("new",):
+        c, s = counts[b]
+        name = "new since rest" if b == "new" else "%.2f-%s" % (b[0], "%.2f" % b[1] if b[1] < 1e9 else "up")
+        lines.append("| %s | %.3f | %s |" % (name, c / n, "%.3f" % (s / c) if c else "-"))
+    lines += ["", "grain-grain contacts at onset: %d; Sc %.3f as run (YADE's incremental shear force), %.3f "
+              "with the shear forces of the unloaded contacts scaled by (f_n / f_n,rest)^(1/3) (LIGGGHTS's "
+              "total-displacement spring, the lower bound; slide tolerance %g)" % (len(on), sliding_now / n, sliding_scaled / n, tol), ""]
     return lines
 
 

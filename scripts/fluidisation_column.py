@@ -518,7 +518,8 @@ def dry_state(st, prog):
     O.save(os.path.join(ck, "dry.tmp.bin.gz"))
     os.replace(os.path.join(ck, "dry.tmp.bin.gz"), os.path.join(ck, "dry.bin.gz"))
     write_json(os.path.join(ck, "dry.json"), dict(params={k: st.params.get(k) for k in DRY_KEYS}, ids=st.ids,
-                                                  dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry))
+                                                  dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry,
+                                                  run_params=st.params))  # --resume before the first stage
 
 
 def read_dry_state(st, run_dir):
@@ -537,6 +538,24 @@ def read_dry_state(st, run_dir):
             "%s (%r, here %r)" % (k, j["params"].get(k), ours.get(k)) for k in diff)))
     j["scene"] = os.path.join(ck, "dry.bin.gz")
     return j
+
+
+def resumable_from_dry(run_dir):
+    """A run killed after its dry state (checkpoint/dry.json with its parameters) and before its first
+    completed checkpoint (checkpoint/meta.json)."""
+    ck = os.path.join(run_dir, "checkpoint")
+    return not os.path.exists(os.path.join(ck, "meta.json")) and os.path.exists(os.path.join(ck, "dry.json"))
+
+
+def run_params_of(run_dir):
+    """The parameters of a run from its dry state's record (--resume before the first stage)."""
+    import json
+    path = os.path.join(run_dir, "checkpoint", "dry.json")
+    try:
+        with open(path) as f:
+            return json.load(f)["run_params"]
+    except (OSError, ValueError, KeyError) as e:
+        raise ColumnError("--resume %s: %s holds no run parameters (%s); start it again" % (run_dir, path, e))
 
 
 def load_dry_state(st, dry):
@@ -596,11 +615,16 @@ def checkpoint(st, eng):
 
 def run(a):
     prog = Progress(every=5.0)
+    if a["resume"] and resumable_from_dry(a["resume"]):
+        # killed after its dry state but before its first checkpoint: the same run from that dry state
+        a = dict(a, dry_from=a["resume"], out=a["resume"], resume=None, yes=True)
+        print("[column] --resume %s: no completed stage yet; continuing from its dry state" % a["out"],
+              file=sys.stderr, flush=True)
     if a["resume"]:
         st = ColumnState.resume(a["resume"])
         eng = restore(st)
     else:
-        p = build_params(a)
+        p = build_params(a) if not a.get("dry_from") or a["dry_from"] != a["out"] else run_params_of(a["out"])
         st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
         est = estimate(p, st.geometry)
         print("[column] preset %s: %d grains, d %.3g-%.3g mm, box %.4g mm wide, dx %.4g mm, lattice %s, "

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The fluidisation column end to end with real YADE (scripts/fluidisation_column.py --preset test):
-# one unbroken run checked for physics, and a run killed after stage 1 and resumed, compared with it.
+# one unbroken run checked for physics, and a run killed after its dry state and again after stage 1,
+# resumed each time, compared with it.
 if(NOT TARGET _fluidise)
   return()
 endif()

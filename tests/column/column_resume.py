@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
-"""Resume after a kill: run the test column, SIGKILL it once stage 1 is checkpointed, resume it with
---resume up to the next stage, and (mode ``compare``) check that stage against an unbroken run (to
-round-off: see the tolerances in compare()).
+"""Resume after a kill: run the test column, SIGKILL it once its dry state is saved (before its first
+checkpoint: a long deposition must not be lost), resume it with --resume, SIGKILL it again once stage 1
+is checkpointed, resume it up to the next stage, and (mode ``compare``) check that stage against an
+unbroken run (to round-off: see the tolerances in compare()).
 
 usage: /usr/bin/python3 tests/column/column_resume.py run YADE SCRIPT DIR
        /usr/bin/python3 tests/column/column_resume.py compare UNBROKEN_DIR DIR
@@ -22,18 +23,29 @@ def completed(d):
         return -1
 
 
+def dry_saved(d):
+    return os.path.exists(os.path.join(d, "checkpoint", "dry.json"))
+
+
+def run_until(cmd, log, ready, what):
+    """Starts cmd, SIGKILLs its process group once ready() holds."""
+    proc = subprocess.Popen(cmd, stdout=log, stderr=log, start_new_session=True)
+    while not ready():
+        if proc.poll() is not None:
+            raise SystemExit("the column run ended (exit %d) before %s; see its log" % (proc.returncode, what))
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)  # a hard kill: nothing gets to clean up
+    proc.wait()
+
+
 def run(yade, script, d):
     base = [yade, "-n", "-x", script]
     with open(os.path.join(d + ".log"), "w") as log:
-        proc = subprocess.Popen(base + ["--preset", "test", "--out", d], stdout=log, stderr=log,
-                                start_new_session=True)
-        while completed(d) < 1:
-            if proc.poll() is not None:
-                raise SystemExit("the column run ended (exit %d) before stage 1 was checkpointed; see %s.log"
-                                 % (proc.returncode, d))
-            time.sleep(0.2)
-        os.killpg(proc.pid, signal.SIGKILL)  # a hard kill: nothing gets to clean up
-        proc.wait()
+        run_until(base + ["--preset", "test", "--out", d], log, lambda: dry_saved(d), "its dry state was saved")
+        if completed(d) >= 0:
+            raise SystemExit("the first kill came too late: a stage was already checkpointed")
+        print("killed after the dry state was saved, before the first checkpoint; resuming")
+        run_until(base + ["--resume", d], log, lambda: completed(d) >= 1, "stage 1 was checkpointed")
     k = completed(d)
     print("killed after stage %d was checkpointed; resuming to stage %d" % (k, k + 1))
     r = subprocess.run(base + ["--resume", d, "--stop-after", str(k + 1)])

@@ -162,6 +162,13 @@ def record(out, run):
                    K_ergun=(sm["flow"] or {}).get("K_ergun"), Z_rest=b["Z_rest"], Ms_onset=b["Ms_onset"],
                    R_onset=b["R_onset"], Z_onset=b["Z_onset"], B_R_onset=b["B_R_onset"], Sc_onset=b["Sc_onset"],
                    onset_stage=sm["onset_stage"], complete=True)
+        # The flow curve and the onset state come from the stages up to the onset: a value from a stage
+        # that hit its time cap before it was steady is not a result (the rest state still is).
+        names = [r["stage"] for r in rows]
+        upto = names.index(sm["onset_stage"]) + 1 if sm["onset_stage"] in names else len(rows)
+        capped = [r["stage"] for r in rows[1:upto] if not r["steady"]]
+        if capped:
+            row["unsteady"] = ",".join(capped)
     elif state(out, name) == "done":  # a rest-state-only run: Z at rest from its hydrostatic snapshot
         row.update(complete=False, Z_rest=rest_z(d, meta))
     else:
@@ -242,11 +249,21 @@ def reanalyse(out, name):
 
 
 def spread(rows, key):
-    vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get("complete") and r.get(key) is not None]
+    vals = [r[key] for r in rows if r["ladder"] == "seed" and r.get("complete") and r.get(key) is not None
+            and result(r, key)]
     return (max(vals) - min(vals)) if len(vals) >= 2 else None
 
 
 NUMERIC_LADDERS = ("young", "cells_dmin", "bed size")
+
+
+REST_QUANTITIES = ("i_cr_terzaghi", "Z_rest", "overlap_max_d")
+
+
+def result(r, key):
+    """Whether the row's value of ``key`` is a result: rest quantities always, the flow curve's and the
+    onset's only if every stage up to the onset was steady."""
+    return key in REST_QUANTITIES or not r.get("unsteady")
 
 
 def reference_of(rows, ladder, key=None):
@@ -257,7 +274,7 @@ def reference_of(rows, ladder, key=None):
     if ladder not in NUMERIC_LADDERS:
         return base
     rung = [r for r in rows if (r["ladder"] == ladder or r["name"] == "base") and not r.get("stopped")
-            and (key is None or r.get(key) is not None)]
+            and (key is None or (r.get(key) is not None and result(r, key)))]
     return max(rung, key=lambda r: ladder_value(r, ladder)) if rung else None
 
 
@@ -289,6 +306,8 @@ def report(out):
         for k, _, fmt in QUANTITIES:
             v = r.get(k)
             cell = "-" if v is None else fmt % v
+            if v is not None and not result(r, k):
+                cell += " *"
             ref = reference_of(rows, r["ladder"], k)
             if v is not None and ref and r is not ref and ref.get(k) is not None and k != "overlap_max_d":
                 cell += " (%+.3g)" % (v - ref[k])
@@ -296,6 +315,10 @@ def report(out):
         lines.append("| %s | %s | %s | %s | %.1f | %.1f | %.1f | %s |" % (
             r["name"], r["ladder"], ladder_value(r, r["ladder"]), " | ".join(cells), r["model_minutes"],
             r["cpu_total"] / 60, r["wall_total"] / 60, r["steady"]))
+    unsteady = ["%s (%s)" % (r["name"], r["unsteady"]) for r in rows if r.get("unsteady")]
+    if unsteady:
+        lines += ["", "\\* not a result: from stages that hit their time cap before they were steady: %s. "
+                  "Left out of the conclusion; the rest state (Z rest, Terzaghi's i_cr) is." % "; ".join(unsteady)]
     lines += ["", "Differences in brackets are to the ladder's reference: the stiffest / finest / largest run of the "
               "stiffness, resolution and bed-size ladders, the base case for the seeds and the other choices. Seed spread (max - min over %d seeds): %s" % (
         sum(1 for r in rows if r["ladder"] == "seed"),
@@ -325,7 +348,7 @@ def conclusion(rows, spreads):
                     continue
                 for r in alt:
                     b = next(x for x in rung if x["name"] == "base")
-                    if r.get(k) is None or b.get(k) is None:
+                    if r.get(k) is None or b.get(k) is None or not result(r, k):
                         continue
                     dv = r[k] - b[k]
                     parts.append("%s %s%s" % (lab, fmt % dv, "" if abs(dv) <= spreads[k] else " (outside)"))
@@ -340,7 +363,8 @@ def conclusion(rows, spreads):
                 continue
             if ref["name"] not in refs:
                 refs.append(ref["name"])
-            ok = [r for r in rung if not r.get("stopped") and r.get(k) is not None and abs(r[k] - ref[k]) <= spreads[k]]
+            ok = [r for r in rung if not r.get("stopped") and r.get(k) is not None and result(r, k)
+                  and abs(r[k] - ref[k]) <= spreads[k]]
             cheapest = min(ok, key=lambda r: r["model_minutes"]) if ok else None
             parts.append("%s: %s" % (lab, "%s (%.0f min)" % (ladder_value(cheapest, ladder), cheapest["model_minutes"])
                                      if cheapest else "none"))

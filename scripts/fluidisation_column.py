@@ -140,10 +140,11 @@ PRESETS = {
     # 17,607 grains, 12 d_max wide, 10 layers of >= 2 d_max above the floor's boundary layer, E = 30 MPa
     # (Z at rest within the seed spread of the stiffest run; overlaps < 0.1 % of d), 5 cells per d_min,
     # BGK tau 0.56 with Eq. 28, and stages 0.05 i_cr apart near i_cr (the onset state is the last stage
-    # before lift-off: stages 0.1 i_cr apart made it the noisiest quantity of the study). Longer stages
-    # than the demo's: the pressure signal needs ~4x longer to cross the 9x taller bed.
+    # before lift-off: stages 0.1 i_cr apart made it the noisiest quantity of the study). A longer cap
+    # than the demo's 0.045 s: the study's 3.4x taller bed (7200 grains) hit it before steady in 4 of 7
+    # stages; a stage ends as soon as it is steady, so the cap costs only where it is needed.
     "reference": dict(n_grains=17607, young=3e7, stages=[0.25, 0.5, 0.75, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.25],
-                      stage_max_time=0.12, dry_max_time=1.5),
+                      stage_max_time=0.2, dry_max_time=1.5),
     # ctest: 600 grains in a column 5 d_max wide with the production walls (frictional, mu_wall 0.3), the
     # paper's layer rule (5 layers of >= 2 d_max above the floor's boundary layer), stages long enough to
     # become steady (0.1 s: the small column's discharge settles in 0.05-0.08 s).

@@ -30,6 +30,49 @@ struct Relaxation {
   }
 };
 
+//! The parts of the collision increment of one direction pair (i, opp(i) = i + 1), i odd: the even and
+//! odd parts of the increment (Delta_i = dPlus + dMinus, Delta_opp(i) = dPlus - dMinus), of the
+//! equilibrium (feq_i = eqPlus + eqMinus) and of the populations (f+-_i = (f_i +- f_opp(i)) / 2).
+//! The PSM update (Psm.hpp) mixes the solid operator into these without recomputing the equilibrium.
+template <class T> struct PairParts {
+  T dPlus, dMinus, eqPlus, eqMinus, fPlus, fMinus;
+};
+
+//! Collision of one cell pair by pair, with Guo forcing (the formula of collisionIncrement()): calls
+//! rest(delta0, feq0) for the rest direction, then pair(i, PairParts) for i = 1, 3, ..., 17.
+template <bool Forced, class T, class Rest, class Pair>
+inline void relaxPairs(const Relaxation& rel, const std::array<T, d3q19::Q>& f, T rho, T ux, T uy, T uz, Real Fx,
+                       Real Fy, Real Fz, Rest&& rest, Pair&& pair) {
+  using namespace d3q19;
+  const T uu = ux * ux + uy * uy + uz * uz;
+  const Real kp = 1 - 0.5 * rel.omegaPlus, km = 1 - 0.5 * rel.omegaMinus;
+  T uF = uu - uu;
+  if constexpr (Forced) uF = ux * Fx + uy * Fy + uz * Fz;
+  {
+    const T feq0 = w[0] * rho * (1 - 1.5 * uu);
+    T delta0 = -rel.omegaPlus * (f[0] - feq0);
+    if constexpr (Forced) delta0 += (kp * w[0] * -3) * uF;
+    rest(delta0, feq0);
+  }
+#pragma GCC unroll 9
+  for (int i = 1; i < Q; i += 2) {
+    const T cu = latticeDot(i, ux, uy, uz);
+    PairParts<T> p;
+    p.eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
+    p.eqMinus = (w[i] * 3) * rho * cu;
+    p.fPlus = 0.5 * (f[i] + f[i + 1]);
+    p.fMinus = 0.5 * (f[i] - f[i + 1]);
+    p.dPlus = -rel.omegaPlus * (p.fPlus - p.eqPlus);
+    p.dMinus = -rel.omegaMinus * (p.fMinus - p.eqMinus);
+    if constexpr (Forced) {
+      const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
+      p.dPlus += (kp * w[i]) * (9 * cF * cu - 3 * uF);
+      p.dMinus += km * w[i] * 3 * cF;
+    }
+    pair(i, p);
+  }
+}
+
 //! Collision increment with Guo forcing, Delta_i = -omega+ (f+_i - feq+_i) - omega- (f-_i - feq-_i)
 //!   + (1 - omega+/2) S+_i + (1 - omega-/2) S-_i,
 //! with f+-_i = (f_i +- f_opp(i))/2, the Guo source S_i = w_i [3 (c_i - u).F + 9 (c_i.u)(c_i.F)]
@@ -42,32 +85,12 @@ struct Relaxation {
 template <bool Forced = true, class T>
 inline void collisionIncrement(const Relaxation& rel, const std::array<T, d3q19::Q>& f, T rho, T ux, T uy, T uz,
                                Real Fx, Real Fy, Real Fz, std::array<T, d3q19::Q>& delta) {
-  using namespace d3q19;
-  const T uu = ux * ux + uy * uy + uz * uz;
-  const Real kp = 1 - 0.5 * rel.omegaPlus, km = 1 - 0.5 * rel.omegaMinus;
-  T uF = uu - uu;
-  if constexpr (Forced) uF = ux * Fx + uy * Fy + uz * Fz;
-  {
-    const T feq0 = w[0] * rho * (1 - 1.5 * uu);
-    delta[0] = -rel.omegaPlus * (f[0] - feq0);
-    if constexpr (Forced) delta[0] += (kp * w[0] * -3) * uF;
-  }
-#pragma GCC unroll 9
-  for (int i = 1; i < Q; i += 2) {
-    const T cu = Real(c[i][0]) * ux + Real(c[i][1]) * uy + Real(c[i][2]) * uz;
-    const T eqPlus = w[i] * rho * (1 + 4.5 * cu * cu - 1.5 * uu);
-    const T eqMinus = (w[i] * 3) * rho * cu;
-    const T fPlus = 0.5 * (f[i] + f[i + 1]), fMinus = 0.5 * (f[i] - f[i + 1]);
-    T dPlus = -rel.omegaPlus * (fPlus - eqPlus);
-    T dMinus = -rel.omegaMinus * (fMinus - eqMinus);
-    if constexpr (Forced) {
-      const Real cF = c[i][0] * Fx + c[i][1] * Fy + c[i][2] * Fz;
-      dPlus += (kp * w[i]) * (9 * cF * cu - 3 * uF);
-      dMinus += km * w[i] * 3 * cF;
-    }
-    delta[i] = dPlus + dMinus;
-    delta[i + 1] = dPlus - dMinus;
-  }
+  relaxPairs<Forced>(
+      rel, f, rho, ux, uy, uz, Fx, Fy, Fz, [&](T delta0, T) { delta[0] = delta0; },
+      [&](int i, const PairParts<T>& p) {
+        delta[i] = p.dPlus + p.dMinus;
+        delta[i + 1] = p.dPlus - p.dMinus;
+      });
 }
 
 } // namespace lbm

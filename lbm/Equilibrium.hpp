@@ -11,6 +11,22 @@ namespace lbm {
 
 using Pops = std::array<Real, d3q19::Q>; //!< the 19 populations of one cell
 
+//! c_i . (x, y, z) with the zero components of c_i left out (i a compile-time index in unrolled loops:
+//! no multiplication by 0 or 1 is left; the sum is the one of the full dot product, exactly).
+template <class T> inline T latticeDot(int i, T x, T y, T z) {
+  using namespace d3q19;
+  const T a[3] = {x, y, z};
+  T s = x - x;
+  bool first = true;
+  for (int k = 0; k < 3; ++k) {
+    if (!c[i][k]) continue;
+    const T term = c[i][k] > 0 ? a[k] : -a[k];
+    s = first ? term : s + term;
+    first = false;
+  }
+  return s;
+}
+
 //! Equilibrium of direction i: feq_i = w_i rho (1 + 3 c.u + 4.5 (c.u)^2 - 1.5 u.u)
 //! (Qian, d'Humieres & Lallemand 1992; Kruger et al. 2017, Eq. 3.54 with cs^2 = 1/3).
 //! T is Real, or a SIMD vector of Reals (several cells at once, GCC vector extension).

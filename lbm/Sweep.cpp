@@ -2,6 +2,8 @@
 #include "lbm/Sweep.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <type_traits>
 #include <omp.h>
 
 #include "lbm/detail/NonTemporal.hpp"
@@ -33,6 +35,8 @@ SweepResult streamCollide(const SweepInput& forced, std::vector<std::vector<Real
   const std::size_t nLoad = 6 * (forced.particles->size() + 1);
   loads.resize(omp_get_max_threads());
   for (std::vector<Real>& L : loads) L.assign(nLoad, 0.0); // also threads that will not run this sweep
+  // Direct streaming stores need every group of kLanes cells on a 64 B line: rows and arrays aligned.
+  const bool aligned = nx % kLanes == 0 && N % kLanes == 0 && reinterpret_cast<std::uintptr_t>(forced.dst) % 64 == 0;
   Real maxU2 = 0;
   std::size_t nonFinite = 0;
 #pragma omp parallel reduction(max : maxU2) reduction(+ : nonFinite) if (N >= kParallelMinCells)
@@ -58,20 +62,39 @@ SweepResult streamCollide(const SweepInput& forced, std::vector<std::vector<Real
       if (interior) {
         const Real* F = in.params->bodyForce;
         const bool forced = F[0] != 0 || F[1] != 0 || F[2] != 0; // else the force terms are compiled out
-        if (in.psm->rowSolid[row]) {
-          if (forced) psmRow<true>(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
-          else psmRow<false>(in, y, z, rowSrc, buf.data(), psmScratch, 1, nx - 1, load.data(), res);
-        } else {
-          if (forced) fluidRow<true>(in.rel, F, rowSrc, buf.data(), nx, 1, nx - 1, res);
-          else fluidRow<false>(in.rel, F, rowSrc, buf.data(), nx, 1, nx - 1, res);
-        }
-        for (int x : {0, nx - 1}) {
-          Pops f;
-          if (gatherRowEdgeCell(in, x, y, z, rowSrc, f))
-            collideCell(in, x, y, z, f, buf.data() + x, nx, load.data(), res);
+        // Periodic x: the row kernels also pull the two edge cells (lane inserts); otherwise they are
+        // computed one by one below (walls, velocity or pressure faces on x).
+        const bool wrapX = in.periodic[0] && nx >= kLanes;
+        const int x0 = wrapX ? 0 : 1, x1 = wrapX ? nx : nx - 1;
+        // Whole rows of 64 B aligned groups are streamed straight to the destination (no row buffer).
+        const bool direct = kDirectStores && wrapX && aligned;
+        Real* out = direct ? in.dst + base : buf.data();
+        const std::size_t stride = direct ? N : std::size_t(nx);
+        auto sweepRow = [&](auto forcedTag, auto directTag) {
+          constexpr bool Forced = decltype(forcedTag)::value, Direct = decltype(directTag)::value;
+          if (in.psm->rowSolid[row])
+            psmRowFor<Forced, Direct>(in, y, z, rowSrc, out, stride, psmScratch, x0, x1, wrapX, load.data(), res);
           else
-            updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
+            fluidRow<Forced, Direct>(in.rel, F, rowSrc, out, stride, nx, x0, x1, wrapX, res);
+        };
+        using True = std::true_type;
+        using False = std::false_type;
+        if (forced) {
+          if (direct) sweepRow(True(), True());
+          else sweepRow(True(), False());
+        } else {
+          if (direct) sweepRow(False(), True());
+          else sweepRow(False(), False());
         }
+        if (direct) continue;
+        if (!wrapX)
+          for (int x : {0, nx - 1}) {
+            Pops f;
+            if (gatherRowEdgeCell(in, x, y, z, rowSrc, f))
+              collideCell(in, x, y, z, f, buf.data() + x, nx, load.data(), res);
+            else
+              updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
+          }
       } else {
         for (int x = 0; x < nx; ++x) updateCell(in, x, y, z, buf.data() + x, nx, load.data(), res);
       }

@@ -110,17 +110,6 @@ inline void surfaceVelocity(const SweepInput& in, const Real xc[3], std::int32_t
   v[2] = V[2] + W[0] * r[1] - W[1] * r[0];
 }
 
-//! Momentum sum_i Omega_i c_i of an increment (T: Real or a SIMD vector).
-template <class T> inline void momentumOfIncrement(const std::array<T, Q>& om, T& mx, T& my, T& mz) {
-  mx = my = mz = om[0] - om[0];
-#pragma GCC unroll 19
-  for (int i = 1; i < Q; ++i) {
-    if (c[i][0]) mx += c[i][0] > 0 ? om[i] : -om[i];
-    if (c[i][1]) my += c[i][1] > 0 ? om[i] : -om[i];
-    if (c[i][2]) mz += c[i][2] > 0 ? om[i] : -om[i];
-  }
-}
-
 //! Adds the force (Fx, Fy, Fz) of one slot to its particle's load (or the fixed solid's, pid < 0), and
 //! the torque r x F (r = x_cell - X) if params.computeTorque.
 inline void addSlotLoad(const SweepInput& in, std::int32_t pid, Real Fx, Real Fy, Real Fz, const Real r[3], Real* load) {
@@ -135,52 +124,69 @@ inline void addSlotLoad(const SweepInput& in, std::int32_t pid, Real Fx, Real Fy
   }
 }
 
+//! PSM part of collideCell() for solid operator Op: slot weights and surface velocities, the cell update
+//! of psmCollision() (the formula the row kernel applies to kLanes cells at once) and the slots' loads.
+//! rho, j: moments of f; u: the Guo velocity (j + F / 2) / rho.
+template <SolidOperator Op>
+inline void collidePsmCell(const SweepInput& in, int x, int y, int z, const Pops& f, Real rho, const Real j[3],
+                           const Real u[3], Real* out, std::size_t stride, Real* load) {
+  const Grid& g = *in.grid;
+  const std::size_t N = g.cells(), n = g.index(x, y, z);
+  const PsmSlots& psm = *in.psm;
+  const Real* F = in.params->bodyForce;
+  const int nOver = psm.nOverlap[n];
+  Real scale = 1;
+  const Real fluid = 1 - cellWeight(psm, N, n, scale);
+  const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
+  SlotSums<Real> m;
+  Real B[kMaxOverlap], v[kMaxOverlap][3], r[kMaxOverlap][3];
+  for (int k = 0; k < nOver; ++k) {
+    B[k] = psm.B[k * N + n] * scale;
+    surfaceVelocity(in, xc, psm.pid[k * N + n], r[k], v[k]);
+    m.add(B[k], v[k][0], v[k][1], v[k][2]);
+  }
+  Pops post;
+  psmCollision<Op, true>(in.rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], fluid, m, post);
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) out[i * stride] = post[i];
+  // Force on the solid: minus the momentum the solid operator gives the fluid (DESIGN.md; walberla PSMSweep).
+  for (int k = 0; k < nOver; ++k) {
+    Real M[3];
+    for (int a = 0; a < 3; ++a) M[a] = solidMomentum<Op>(rho, u[a], j[a], v[k][a], in.rel.omegaPlus);
+    addSlotLoad(in, psm.pid[k * N + n], -(B[k] * M[0]), -(B[k] * M[1]), -(B[k] * M[2]), r[k], load);
+  }
+}
+
 //! Collision of one cell (PSM or not) from its streamed populations f; writes the 19 results to
 //! out[i * stride] and adds the momentum exchange of its slots to load.
 inline void collideCell(const SweepInput& in, int x, int y, int z, const Pops& f, Real* out, std::size_t stride,
                         Real* load, SweepResult& res) {
-  const Grid& g = *in.grid;
-  const std::size_t N = g.cells(), n = g.index(x, y, z);
   const SolverParams& prm = *in.params;
-  Pops delta;
-  Real rho, jx, jy, jz;
-  moments(f, rho, jx, jy, jz);
-  const PsmSlots& psm = *in.psm;
-  const int nOver = psm.nOverlap[n];
-  Real scale = 1;
-  const Real Bsum = nOver ? cellWeight(psm, N, n, scale) : 0;
-  const Real fluid = 1 - Bsum;
+  Real rho, j[3];
+  moments(f, rho, j[0], j[1], j[2]);
   const Real* F = prm.bodyForce;
   // Guo velocity with the full force: then (1 - B) Delta adds exactly (1 - B) F of momentum (walberla PSMSweep).
-  const Real ux = (jx + 0.5 * F[0]) / rho, uy = (jy + 0.5 * F[1]) / rho, uz = (jz + 0.5 * F[2]) / rho;
+  const Real u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho, (j[2] + 0.5 * F[2]) / rho};
   if (!(rho - rho == 0)) ++res.nonFinite;
-  res.maxU2 = std::max(res.maxU2, ux * ux + uy * uy + uz * uz);
-  collisionIncrement(in.rel, f, rho, ux, uy, uz, F[0], F[1], F[2], delta);
-  if (nOver == 0) {
+  res.maxU2 = std::max(res.maxU2, u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  if (in.psm->nOverlap[in.grid->index(x, y, z)] == 0) {
+    Pops delta;
+    collisionIncrement(in.rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], delta);
 #pragma GCC unroll 19
     for (int i = 0; i < Q; ++i) out[i * stride] = f[i] + delta[i];
     return;
   }
-  Pops acc, feqU, omS;
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) acc[i] = f[i] + fluid * delta[i];
-  equilibria(rho, ux, uy, uz, feqU);
-  const Real xc[3] = {x + 0.5, y + 0.5, z + 0.5};
-  for (int k = 0; k < nOver; ++k) {
-    const std::int32_t pid = psm.pid[k * N + n];
-    const Real Bk = psm.B[k * N + n] * scale;
-    Real v[3], r[3];
-    surfaceVelocity(in, xc, pid, r, v);
-    solidOperator(prm.solidOperator, f, feqU, rho, v[0], v[1], v[2], in.rel.omegaPlus, omS);
-    Real mx, my, mz; // sum_i Omega^s_i c_i
-    momentumOfIncrement(omS, mx, my, mz);
-#pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) acc[i] += Bk * omS[i];
-    // Force on the solid: minus the momentum the solid operator gives the fluid (DESIGN.md; walberla PSMSweep).
-    addSlotLoad(in, pid, -Bk * mx, -Bk * my, -Bk * mz, r, load);
+  switch (prm.solidOperator) {
+  case SolidOperator::NobleTorczynski:
+    collidePsmCell<SolidOperator::NobleTorczynski>(in, x, y, z, f, rho, j, u, out, stride, load);
+    break;
+  case SolidOperator::Superposition:
+    collidePsmCell<SolidOperator::Superposition>(in, x, y, z, f, rho, j, u, out, stride, load);
+    break;
+  case SolidOperator::SolidEquilibrium:
+    collidePsmCell<SolidOperator::SolidEquilibrium>(in, x, y, z, f, rho, j, u, out, stride, load);
+    break;
   }
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) out[i * stride] = acc[i];
 }
 
 //! Pull of cell x of a row whose y and z neighbours all exist (rowSrc[i] is the source row of direction i

@@ -3,6 +3,8 @@
 // the weighting B(eps, tau) of Noble & Torczynski (1998); renormalisation of overlapping slots.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "TestUtil.hpp"
 
 namespace lbm {
@@ -104,6 +106,61 @@ TEST(Psm, OverlapRenormalisesWeightsAboveOne) {
   EXPECT_NEAR(F[0], F[3], 1e-14 * std::abs(F[0]));
   EXPECT_GE(F[0] + F[3], single);
   EXPECT_LE(F[0] + F[3], 2 * single);
+}
+
+TEST(Psm, MomentFormEqualsTheSumOfTheSolidOperators) {
+  // The sweep's cell update (psmCollision: slot sums and the collision's pair parts) against its
+  // definition, f_i + (1 - sum B) Delta_i + sum_k B_k Omega^s_i(v_k) with solidOperator() per slot and
+  // collisionIncrement(); and the closed-form momentum (solidMomentum) against sum_i Omega^s_i c_i.
+  // Random O(0.05) populations, two slots with moving and spinning surface velocities, with and without a
+  // body force, all three operators. Tolerance 1e-15 absolute on O(0.05) populations and 1e-15 on the
+  // momenta: round-off only (the two forms sum the same terms in another order).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> pert(-0.01, 0.01), weight(0, 0.6);
+  const Relaxation rel = Relaxation::make(CollisionModel::TRT, 0.7, 3.0 / 16);
+  for (SolidOperator op : {SolidOperator::NobleTorczynski, SolidOperator::Superposition, SolidOperator::SolidEquilibrium})
+    for (int trial = 0; trial < 20; ++trial) {
+      Pops f;
+      equilibria(1.02, 0.03, -0.01, 0.02, f);
+      for (Real& x : f) x += pert(rng) * x;
+      const Real F[3] = {trial % 2 ? 1e-4 : 0.0, trial % 2 ? -2e-5 : 0.0, trial % 2 ? 3e-5 : 0.0};
+      Real rho, j[3];
+      moments(f, rho, j[0], j[1], j[2]);
+      const Real u[3] = {(j[0] + 0.5 * F[0]) / rho, (j[1] + 0.5 * F[1]) / rho, (j[2] + 0.5 * F[2]) / rho};
+      const Real B[2] = {weight(rng), weight(rng)};
+      const Real v[2][3] = {{pert(rng), pert(rng), pert(rng)}, {pert(rng), pert(rng), pert(rng)}};
+      Pops delta, feqU, reference;
+      collisionIncrement(rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], delta);
+      equilibria(rho, u[0], u[1], u[2], feqU);
+      for (int i = 0; i < d3q19::Q; ++i) reference[i] = f[i] + (1 - B[0] - B[1]) * delta[i];
+      SlotSums<Real> m;
+      for (int k = 0; k < 2; ++k) {
+        Pops omS;
+        solidOperator(op, f, feqU, rho, v[k][0], v[k][1], v[k][2], rel.omegaPlus, omS);
+        Real M[3] = {0, 0, 0};
+        for (int i = 0; i < d3q19::Q; ++i) {
+          reference[i] += B[k] * omS[i];
+          for (int a = 0; a < 3; ++a) M[a] += omS[i] * d3q19::c[i][a];
+        }
+        for (int a = 0; a < 3; ++a) {
+          Real closed = 0;
+          if (op == SolidOperator::NobleTorczynski) closed = solidMomentum<SolidOperator::NobleTorczynski>(rho, u[a], j[a], v[k][a], rel.omegaPlus);
+          if (op == SolidOperator::Superposition) closed = solidMomentum<SolidOperator::Superposition>(rho, u[a], j[a], v[k][a], rel.omegaPlus);
+          if (op == SolidOperator::SolidEquilibrium) closed = solidMomentum<SolidOperator::SolidEquilibrium>(rho, u[a], j[a], v[k][a], rel.omegaPlus);
+          EXPECT_NEAR(closed, M[a], 1e-15) << int(op);
+        }
+        m.add(B[k], v[k][0], v[k][1], v[k][2]);
+      }
+      Pops post;
+      const Real fluid = 1 - (B[0] + B[1]);
+      if (op == SolidOperator::NobleTorczynski)
+        psmCollision<SolidOperator::NobleTorczynski, true>(rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], fluid, m, post);
+      if (op == SolidOperator::Superposition)
+        psmCollision<SolidOperator::Superposition, true>(rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], fluid, m, post);
+      if (op == SolidOperator::SolidEquilibrium)
+        psmCollision<SolidOperator::SolidEquilibrium, true>(rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], fluid, m, post);
+      for (int i = 0; i < d3q19::Q; ++i) EXPECT_NEAR(post[i], reference[i], 1e-15) << int(op) << " i=" << i;
+    }
 }
 
 } // namespace

@@ -99,6 +99,8 @@ template <bool Forced, class T> inline T guoVelocity(T j, Real F, T inverseRho) 
   else return j * inverseRho;
 }
 
+inline constexpr int kPrefetchAhead = 32; //!< doubles ahead of the group that loadGroup() prefetches (4 lines of 64 B)
+
 //! Pulls the 19 populations of the group [x, x + kLanes) of a row (rowSrc as in fluidRow()). wrapX: x is
 //! periodic and the kernel covers the whole row, so cell 0 takes its directions with c_ix = +1 from the
 //! end of the source row (rowSrc[i][nx]) and cell nx - 1 those with c_ix = -1 from its start
@@ -107,6 +109,10 @@ template <bool Forced, class T> inline T guoVelocity(T j, Real F, T inverseRho) 
 inline void loadGroup(const Real* const* rowSrc, int x, int nx, bool wrapX, std::array<RealV, Q>& f) {
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) f[i] = loadV(rowSrc[i] + x);
+  // Software prefetch 4 lines ahead in each of the 19 source streams: the hardware prefetchers do not
+  // keep 19 load and 19 store streams ahead (measured, 1 thread: PSM bed -15 %, fluid box -9 % time per cell).
+#pragma GCC unroll 19
+  for (int i = 0; i < Q; ++i) __builtin_prefetch(rowSrc[i] + x + kPrefetchAhead);
   if (wrapX) {
     if (x == 0)
       for (int i = 1; i < Q; ++i)

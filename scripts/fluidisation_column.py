@@ -87,7 +87,7 @@ P = dict(
     damping=0.2,              # YADE local damping during dry deposition [-]
     damping_wet=0.05,         # local damping once saturated (the fluid damps physically) [-]
     dem_step="stiffness",     # DEM step from the Hertz-Mindlin contact stiffnesses ("stiffness", fluidise.dem_step,
-    #                         re-checked every chunk_lbm LBM steps, with a design impact at the fastest speed the
+    #                         re-checked at every steady-state sample, with a design impact at the fastest speed the
     #                         run can reach) or the P-wave bound r_min sqrt(rho_s / E) ("pwave")
     dem_dt_safety=0.5,        # DEM step = safety x that step
     seed=7,                   # random seed of the deposition cloud
@@ -112,8 +112,9 @@ P = dict(
     dry_max_time=2.0,         # give up waiting after this simulated time [s] (reported)
     # stages
     stages=[0.25, 0.5, 0.75, 0.9, 1.0, 1.1, 1.25],  # overall gradient i_o as fractions of Terzaghi's i_cr
-    chunk_lbm=20,             # LBM steps between steady-state samples
-    ramp_lbm=200,             # LBM steps over which a stage's gradient is raised (half cosine)
+    sample_time=1.44e-3,      # simulated time between steady-state samples [s] (20 LBM steps at 5 cells per d_min;
+    #                         a physical time, so that the window means the same at every resolution)
+    ramp_time=0.0144,         # simulated time over which a stage's gradient is raised (half cosine) [s]
     steady_window=5,          # samples in the steady-state window
     steady_tol=0.05,          # relative variation allowed over the window
     q_floor=2e-4,             # discharge-velocity floor of the relative test [m/s]
@@ -407,14 +408,23 @@ def mean_discharge(eng):
     return float(np.mean(q))
 
 
+def sampling(p, dt_lbm):
+    """(LBM steps between steady-state samples, LBM steps of the gradient ramp) for the run's dt_LBM
+    (checkpoints of older runs give them in LBM steps: chunk_lbm, ramp_lbm)."""
+    if "sample_time" not in p:
+        return p["chunk_lbm"], p["ramp_lbm"]
+    return max(1, int(round(p["sample_time"] / dt_lbm))), int(round(p["ramp_time"] / dt_lbm))
+
+
 def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
     """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
     height) held constant, run until steady or stage_max_time. The gradient moves from the previous
-    stage's G_prev to G along a half cosine over ramp_lbm LBM steps (a step change rings the weakly
+    stage's G_prev to G along a half cosine over ramp_time (a step change rings the weakly
     compressible lattice with pressure waves that take longer to die out than the ramp). The DEM step
-    is set at the start and shortened whenever the contacts need it (checked every chunk_lbm steps)."""
+    is set at the start and shortened whenever the contacts need it (checked at every sample)."""
     p = st.params
     G = p["rho_f"] * p["g"] * i_o
+    chunk, ramp = sampling(p, eng.dt_lbm)
 
     def apply(frac):
         g = G_prev + (G - G_prev) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
@@ -423,7 +433,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
         else:
             eng.set_seepage(0.0, 0.0, 0.0)
     step0 = eng.coupler.lbm_step
-    apply(0.0 if p["ramp_lbm"] > 0 else 1.0)
+    apply(0.0 if ramp > 0 else 1.0)
     eng.set_dem_step(wet_step(st, eng))
     prog.start_stage("%s (i_o = %.3f, n_sub %d)" % (name, i_o, eng.n_sub))
     win = SteadyWindow(["q", "v"], p["steady_window"], p["steady_tol"], [p["q_floor"], p["v_floor"]])
@@ -433,15 +443,15 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
     eng.coupler.reset_timings()
     while True:
         done = eng.coupler.lbm_step - step0
-        if done < p["ramp_lbm"]:
-            apply((done + 0.5 * p["chunk_lbm"]) / p["ramp_lbm"])
-        eng.advance(p["chunk_lbm"])
+        if done < ramp:
+            apply((done + 0.5 * chunk) / ramp)
+        eng.advance(chunk)
         q = mean_discharge(eng)
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
         t = O.time - t0
-        steady = t >= p["stage_min_time"] and done + p["chunk_lbm"] >= p["ramp_lbm"] and win.steady()
+        steady = t >= p["stage_min_time"] and done + chunk >= ramp and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
                     extra="q=%.3g m/s v=%.3g m/s Ma=%.3f n_sub=%d" % (q, v, eng.coupler.max_mach(), eng.n_sub))
         if steady or t >= p["stage_max_time"]:

@@ -45,7 +45,7 @@ import time
 import numpy as np
 
 OPTIONS = ["--preset", "test", "--stages", "0.5,0.8", "--set", "stage_min_time=0.005", "--set", "stage_max_time=0.01",
-           "--set", "ramp_lbm=100"]
+           "--set", "ramp_time=0.0072"]  # 100 LBM steps of the test column
 ENV = dict(os.environ, FLUIDISE_THREADS="1")
 
 

@@ -49,13 +49,16 @@ RUNS = [
     ("depmu03", "deposition", "mu = 0.3", {"deposition_mu": 0.3}, None, []),
     ("E30MPa", "young", 3e7, {"young": 3e7}, None, []),
     ("wallmu0", "wall friction", "mu_wall = 0", {"mu_wall": 0.0}, None, []),  # issue 12: sliding and the walls
+    # issue 12: the paper's (LIGGGHTS's) total-displacement shear spring in the wet stages, from the base's dry state
+    ("sheartotal", "shear law", "total (LIGGGHTS)", {"shear_law": "total"}, "base", []),
     ("tall", "bed size", 7200, {"n_grains": 7200}, None, []),
     ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),
     # the stiffness ladder's stiffest rung, its rest state only (Z at rest, porosity, Terzaghi's i_cr)
     ("E300MPa_rest", "young", 3e8, {"young": 3e8}, None, ["--stop-after", "0"]),
 ]
 BASE_VALUES = {"seed": 7, "cells_dmin": 5, "fluid model": "BGK / Eq. 28", "wet damping": 0.05, "young": 3e5,
-               "deposition": "mu = 0", "bed size": 2000, "wall friction": "mu_wall = 0.3"}
+               "deposition": "mu = 0", "bed size": 2000, "wall friction": "mu_wall = 0.3",
+               "shear law": "incremental (YADE)"}
 
 # quantities compared (summary.json paths) and how they are printed
 QUANTITIES = [
@@ -334,7 +337,8 @@ def report(out):
 
 def conclusion(rows, spreads):
     out = ["Conclusion (cheapest setting within the seed spread of the ladder's reference, per quantity):"]
-    for ladder in ("young", "cells_dmin", "bed size", "fluid model", "wet damping", "deposition", "wall friction"):
+    for ladder in ("young", "cells_dmin", "bed size", "fluid model", "wet damping", "deposition", "wall friction",
+                   "shear law"):
         numeric = ladder in NUMERIC_LADDERS
         rung = [r for r in rows if r["ladder"] == ladder or r["name"] == "base"]
         if len(rung) < 2:
@@ -385,7 +389,7 @@ def figure(out, rows, spreads):
     nrow = int(math.ceil(len(qs) / ncol))
     fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.3 * nrow), squeeze=False)
     markers = {"seed": "o", "young": "s", "cells_dmin": "^", "bed size": "D", "fluid model": "v",
-               "wet damping": "<", "deposition": ">", "wall friction": "P"}
+               "wet damping": "<", "deposition": ">", "wall friction": "P", "shear law": "*"}
     for ax, (k, lab) in zip(axes.flat, qs):
         for r in rows:
             ref = reference_of(rows, r["ladder"], k)

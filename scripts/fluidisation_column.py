@@ -97,6 +97,9 @@ P = dict(
     tau=0.56,                 # relaxation time [-] (the seed paper's Ergun-calibrated value)
     collision="bgk",          # "bgk" (drag within 8 % of Ergun at tau 0.56, scripts/ergun_column.py) or "trt"
     solid_operator="nt",      # PSM operator: "nt" (Owen et al. Eq. 28, the paper's) or "solid-eq" (Eq. 33)
+    shear_law="incremental",  # tangential contact law in the wet stages: "incremental" (YADE's Hertz-Mindlin) or
+    #                         "total" (LIGGGHTS's total-displacement spring, the paper's: fluidise.yade.TotalShearSpring;
+    #                         a Python loop per DEM step, for measuring its effect on small beds; serial runs only)
     average_forces=None,      # grains get the mean load of the last two LBM steps (None: with solid-eq only,
     #                         which is unstable for free grains without it; yade_engine/Coupler.hpp)
     cells_dmin=5.0,           # lattice cells across the smallest grain, at least (dx = L / ceil(L cells_dmin / d_min))
@@ -222,6 +225,8 @@ def build_params(a):
     if a.get("packing"):
         packing_params(p, a["packing"])
     check_params(p, P)
+    if a.get("mpi") and p["shear_law"] == "total":
+        raise ColumnError("parameter shear_law = 'total' is a loop over the master's contacts: not with --mpi")
     if p["lateral_dmax"] < 12 and p["preset"] != "test":
         print("[column] warning: lateral size %.1f d_max is below the paper's 12 d_max" % p["lateral_dmax"],
               file=sys.stderr)
@@ -391,6 +396,8 @@ def make_engine(st, dt_dem):
                        solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
                        sub_samples=p["sub_samples"], average_forces=p.get("average_forces"))
     eng.attach(dt_dem=min(dt_dem, eng.dt_lbm))
+    if p.get("shear_law") == "total":
+        fy.TotalShearSpring(O).attach()
     st.dt_dem = O.dt
     return eng
 

@@ -297,3 +297,43 @@ def stable_dem_step(O, ids, young, poisson, v_design=0.0):
     inertia = np.array([b.state.inertia[0] for b in bodies])
     radius = np.array([b.shape.radius for b in bodies])
     return stable_step(mass, inertia, radius, contact_state(O, ids), young, poisson, v_design)
+
+
+class TotalShearSpring:
+    """A total-displacement tangential spring on top of YADE's Hertz-Mindlin law (LIGGGHTS's
+    hertz/history, the seed paper's): the shear force is the current k_t times the accumulated
+    tangential displacement, so it follows k_t ~ sqrt(overlap) when a contact is loaded or unloaded
+    normally. YADE's ``Law2_ScGeom_MindlinPhys_Mindlin`` is incremental (f_t += -k_t du_t), so a contact
+    unloaded normally keeps its shear force. After every DEM step this runner scales each contact's
+    stored elastic shear force (``phys.shearElastic``, the law's state) by k_t(now) / k_t(previous step) (YADE updates ``phys.ks`` with the overlap), which
+    makes the next increment act on k_t(now) u_t: LIGGGHTS's force, one DEM step late in what the grains
+    feel (quasi-static stages: negligible). Costs a Python loop over the contacts per DEM step (~5 us per
+    contact here): use it to measure the law's effect, not for large beds."""
+
+    def __init__(self, O):
+        self.O = O
+        self.ks = {}
+        self.name = "_fluidise_shear_%d" % next(_counter)
+
+    def step(self):
+        new = {}
+        for i in self.O.interactions:
+            if not i.isReal:
+                continue
+            ph = i.phys
+            ks = ph.ks
+            key = (i.id1, i.id2)
+            prev = self.ks.get(key)
+            if prev and ks > 0:  # the law's state is the elastic part (shearForce = shearElastic + viscous)
+                ph.shearElastic = ph.shearElastic * (ks / prev)
+            new[key] = ks
+        self.ks = new
+
+    def attach(self):
+        """A PyRunner every DEM step, after NewtonIntegrator (the step's shear forces are final)."""
+        from yade import PyRunner
+        setattr(builtins, self.name, self)  # PyRunner commands run in YADE's global namespace
+        r = PyRunner(command="%s.step()" % self.name, iterPeriod=1)
+        self.O.engines = list(self.O.engines) + [r]
+        return r
+

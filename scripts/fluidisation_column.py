@@ -142,7 +142,8 @@ PRESETS = {
     "paper": dict(n_grains=17607, young=70e9, stage_max_time=0.3, dry_max_time=0.5, dry_check_steps=200000),
     # The paper's column at the setting the convergence study names (issue 9, docs/convergence/): the paper's
     # 17,607 grains, 12 d_max wide, 10 layers of >= 2 d_max above the floor's boundary layer, E = 30 MPa
-    # (Z at rest within the seed spread of the stiffest run; overlaps < 0.1 % of d), 5 cells per d_min,
+    # (every quantity within the seed spread of 300 MPa but Z at rest, 0.06 above it: 2.5x the spread,
+    # against 1.8x the run time at 300 MPa; overlaps < 0.1 % of d), 5 cells per d_min,
     # BGK tau 0.56 with Eq. 28, and stages 0.05 i_cr apart near i_cr (the onset state is the last stage
     # before lift-off: stages 0.1 i_cr apart made it the noisiest quantity of the study). A longer cap
     # than the demo's 0.045 s: the study's 3.4x taller bed (7200 grains) hit it before steady in 4 of 7

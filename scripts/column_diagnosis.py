@@ -17,9 +17,10 @@ For each run (its hydrostatic snapshot and its onset state, the layers of its an
   tangential law's part: YADE's Hertz-Mindlin shear force is incremental (a normally unloaded contact
   keeps its shear force), LIGGGHTS's (the paper's) is the current k_t times the accumulated tangential
   displacement, so pure normal unloading scales it by (f_n / f_n,rest)^(1/3); Sc with every unloaded
-  contact's onset shear force scaled so is the paper's law for the same kinematics if all of the
-  tangential displacement was built before the unloading: a lower bound of Sc under that law (the truth
-  lies between it and Sc as run, which keeps every shear increment at full size).
+  contact's onset shear force scaled so is a static estimate of the paper's law (the same kinematics, all
+  tangential displacement built before the unloading). It is not what a run with that law gives: the
+  column's shear_law = "total" rung measured the base's sliding fraction unchanged (0.177), because the
+  grains re-equilibrate and re-mobilise the shear forces their network needs.
 Prints Markdown (and writes it with -o, atomically).
 """
 import json
@@ -134,8 +135,9 @@ def unloading(rest_path, onset_path, tol):
         name = "new since rest" if b == "new" else "%.2f-%s" % (b[0], "%.2f" % b[1] if b[1] < 1e9 else "up")
         lines.append("| %s | %.3f | %s |" % (name, c / n, "%.3f" % (s / c) if c else "-"))
     lines += ["", "grain-grain contacts at onset: %d; Sc %.3f as run (YADE's incremental shear force), %.3f "
-              "with the shear forces of the unloaded contacts scaled by (f_n / f_n,rest)^(1/3) (LIGGGHTS's "
-              "total-displacement spring, the lower bound; slide tolerance %g)" % (len(on), sliding_now / n, sliding_scaled / n, tol), ""]
+              "with the shear forces of the unloaded contacts scaled statically by (f_n / f_n,rest)^(1/3) "
+              "(LIGGGHTS's spring without re-equilibration: a run with that law gives the first figure; slide "
+              "tolerance %g)" % (len(on), sliding_now / n, sliding_scaled / n, tol), ""]
     return lines
 
 

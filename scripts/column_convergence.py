@@ -393,7 +393,7 @@ def figure(out, rows, spreads):
     for ax, (k, lab) in zip(axes.flat, qs):
         for r in rows:
             ref = reference_of(rows, r["ladder"], k)
-            if r.get(k) is None or ref is None:
+            if r.get(k) is None or ref is None or not result(r, k):
                 continue
             y = abs(r[k] - ref[k]) / spreads[k]
             ax.plot(r["model_minutes"], y, markers.get(r["ladder"], "o"), label=r["name"])

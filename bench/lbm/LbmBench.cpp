@@ -139,6 +139,12 @@ int main(int argc, char** argv) {
     return sweepOnly(argv[2], argc > 3 ? std::atoi(argv[3]) : 48, argc > 4 ? std::atoi(argv[4]) : 4);
   const int n = argc > 1 ? std::atoi(argv[1]) : 200;
   const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+  if (n < 8 || steps < 1) {
+    std::fprintf(stderr, "usage: lbm-bench [N (cells per side, >= 8; default 200)] [STEPS (>= 1; default 20)]\n"
+                         "       lbm-bench --sweep fluid|psm [N] [STEPS]\n"
+                         "lbm-bench: got N = %s, STEPS = %s\n", argc > 1 ? argv[1] : "200", argc > 2 ? argv[2] : "20");
+    return 2;
+  }
   const std::size_t triadN = (std::size_t(1) << 30) / 8 / 3 * 3 / 2; // 3 arrays, 1.5 GiB in total
   std::printf("lbm-bench: %d^3 cells, %d timed steps per case, D3Q19 double precision, TRT\n", n, steps);
 

@@ -634,7 +634,8 @@ def checkpoint(st, eng):
 
 def run(a):
     prog = Progress(every=5.0)
-    if a["resume"] and resumable_from_dry(a["resume"]):
+    resume_dry = bool(a["resume"]) and resumable_from_dry(a["resume"])
+    if resume_dry:
         # killed after its dry state but before its first checkpoint: the same run from that dry state
         a = dict(a, dry_from=a["resume"], out=a["resume"], resume=None, yes=True)
         print("[column] --resume %s: no completed stage yet; continuing from its dry state" % a["out"],
@@ -643,7 +644,7 @@ def run(a):
         st = ColumnState.resume(a["resume"])
         eng = restore(st)
     else:
-        p = build_params(a) if not a.get("dry_from") or a["dry_from"] != a["out"] else run_params_of(a["out"])
+        p = run_params_of(a["out"]) if resume_dry else build_params(a)
         st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
         est = estimate(p, st.geometry)
         print("[column] preset %s: %d grains, d %.3g-%.3g mm, box %.4g mm wide, dx %.4g mm, lattice %s, "

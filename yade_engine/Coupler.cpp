@@ -80,7 +80,18 @@ struct Coupler::Impl {
     lbm::LbmSolver solver;
     std::vector<double> lpos, lvel, lang, lrad; // lattice-unit copies of the particle arrays
     std::vector<double> forces, torques;        // SI
-    std::vector<double> prevF, prevT;           // lattice forces/torques of the step before (averageForces)
+    std::vector<double> prevF, prevT, meanF, meanT; // averageForces: the step before's lattice loads, the means
+
+    //! (now + before) / 2 into mean; then before = now for the next step. Without a step before with
+    //! these grains (first step, after a restore, another grain count) the mean is now itself.
+    static const std::vector<double>& meanWithBefore(const std::vector<double>& now, std::vector<double>& before,
+                                                     std::vector<double>& mean) {
+        if (before.size() != now.size()) before = now;
+        mean.resize(now.size());
+        for (std::size_t k = 0; k < now.size(); ++k) mean[k] = 0.5 * (now[k] + before[k]);
+        before = now;
+        return mean;
+    }
     bool warnedSmall = false;
     CouplerTimings timings;
     double seepageG = 0, seepageBottom = 0, seepageTop = 0; // SI; bounds snapped to cell faces
@@ -218,37 +229,18 @@ void Coupler::step(std::size_t n, const double* position, const double* velocity
     d.toLattice(n, position, velocity, angularVelocity, radius);
     d.solver.setParticles(n, d.lpos.data(), d.lvel.data(), d.p.torque ? d.lang.data() : nullptr, d.lrad.data());
     const auto t1 = Clock::now();
-    if (d.p.averageForces) { // the loads of the step before the last one: this call's, or the last call's
-        if (lbmSteps > 1) {
-            d.solver.run(lbmSteps - 1);
-            d.prevF = d.solver.particleForces();
-            d.prevT = d.solver.particleTorques();
-        }
-        d.solver.run(1);
-        if (d.prevF.size() != 3 * n) { // no step before this one with these grains (first step, resume)
-            d.prevF = d.solver.particleForces();
-            d.prevT = d.solver.particleTorques();
-        }
-    } else {
-        d.solver.run(lbmSteps);
+    if (d.p.averageForces && lbmSteps > 1) { // the loads of the step before the last one come from this call
+        d.solver.run(lbmSteps - 1);
+        d.prevF = d.solver.particleForces();
+        d.prevT = d.solver.particleTorques();
     }
+    d.solver.run(d.p.averageForces ? 1 : lbmSteps);
     const auto t2 = Clock::now();
 
-    std::vector<double> meanF, meanT;
-    const std::vector<double>* flp = &d.solver.particleForces();
-    const std::vector<double>* tlp = &d.solver.particleTorques();
-    if (d.p.averageForces) {
-        meanF.resize(flp->size());
-        meanT.resize(tlp->size());
-        for (std::size_t k = 0; k < meanF.size(); ++k) meanF[k] = 0.5 * ((*flp)[k] + d.prevF[k]);
-        for (std::size_t k = 0; k < meanT.size(); ++k) meanT[k] = 0.5 * ((*tlp)[k] + d.prevT[k]);
-        d.prevF = *flp; // the last step's loads are the next call's step before
-        d.prevT = *tlp;
-        flp = &meanF;
-        tlp = &meanT;
-    }
-    const auto& fl = *flp;
-    const auto& tl = *tlp;
+    const auto& fl = d.p.averageForces ? Impl::meanWithBefore(d.solver.particleForces(), d.prevF, d.meanF)
+                                       : d.solver.particleForces();
+    const auto& tl = d.p.averageForces ? Impl::meanWithBefore(d.solver.particleTorques(), d.prevT, d.meanT)
+                                       : d.solver.particleTorques();
     d.forces.resize(3 * n);
     d.torques.assign(3 * n, 0.0);
     for (std::size_t k = 0; k < n; ++k) {

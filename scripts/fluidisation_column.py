@@ -29,9 +29,10 @@ fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chai
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
 state of the last completed stage; --resume DIR continues a killed run from there with the same results
 to round-off).
---mpi (under mpiexec, N >= 2 ranks): the coupled stages' DEM runs on YADE's MPI engine (yade.mpy) over the
-N - 1 worker ranks, the lattice, the deposition, snapshots, checkpoints and the analysis on rank 0
-(fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI is imported.
+--mpi (under mpiexec, N >= 2 ranks): the DEM of every stage (deposition, friction, coupled stages) runs on
+YADE's MPI engine (yade.mpy) over the N - 1 worker ranks, the lattice, snapshots, checkpoints and the
+analysis on rank 0 (fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI
+is imported.
 
 How the gradient is imposed: the weakly compressible lattice cannot carry an excess pressure drop of
 rho_f g i H (a lattice density jump of order 1 at these resolutions), so the mean gradient G = rho_f g i_o
@@ -321,26 +322,41 @@ def engines(p, damping):
     ]
 
 
-def set_friction(p, ids):
-    """mu on every grain-grain contact and mu_wall on every grain-wall contact, now and for new ones."""
-    for m in O.materials:
-        m.frictionAngle = math.atan(p["mu"] if m.label == "grains" else p["mu_wall"])
-    grains = set(ids)
-    for it in O.interactions:
-        if it.isReal:
-            both = it.id1 in grains and it.id2 in grains
-            it.phys.tangensOfFrictionAngle = p["mu"] if both else p["mu_wall"]
-
-
 def contact_count(grains):
     return sum(1 for it in O.interactions if it.isReal and it.id1 in grains and it.id2 in grains)
+
+
+class SerialDry:
+    """The dry DEM (deposition, friction) in this process; with --mpi ``fluidise.mpi.MpiDry`` runs it on
+    the workers through the same calls."""
+
+    def __init__(self, ids):
+        self.ids = ids
+
+    def run(self, steps, dt):
+        O.dt = dt
+        O.run(steps, True)
+
+    def balance(self):
+        """(YADE's unbalanced force, grain-grain contacts)."""
+        return utils.unbalancedForce(), contact_count(set(self.ids))
+
+    def stable_step(self, young, poisson, v_design):
+        return fy.stable_dem_step(O, self.ids, young, poisson, v_design)
+
+    def set_friction(self, mu, mu_wall):
+        fy.set_friction(O, self.ids, mu, mu_wall)
+
+    def finish(self):
+        pass
 
 
 # ---- the DEM step -------------------------------------------------------------------------------
 def dem_step(st, v_design, eng=None):
     """The DEM step [s]: dem_dt_safety x (the stable step of the current contacts plus a design impact at
     v_design [m/s], fluidise.dem_step.stable_step; or the P-wave bound with dem_step = "pwave").
-    With --mpi, while the grains are on the workers, the workers evaluate it (``eng.stable_step``)."""
+    With --mpi, while the grains are on the workers, the workers evaluate it (``eng.stable_step``; ``eng`` the
+    coupled engine or the dry stages' MpiDry)."""
     p = st.params
     bound = pwave_time_step(st.curve.d_min, p["rho_s"], p["young"])
     if p["dem_step"] == "pwave":
@@ -350,30 +366,32 @@ def dem_step(st, v_design, eng=None):
     return p["dem_dt_safety"] * fy.stable_dem_step(O, st.ids, p["young"], p["poisson"], v_design)
 
 
-def dry_equilibrium(st, stage, prog):
-    """Run until unbalanced force < dry_tol and the contact count is within 1 % over dry_window checks;
-    the DEM step is re-evaluated at every check (design impact: free fall from the cloud's top)."""
+def dry_equilibrium(st, dry, stage, prog):
+    """Run ``dry`` (SerialDry or, with --mpi, MpiDry) until unbalanced force < dry_tol and the contact
+    count is within 1 % over dry_window checks; the DEM step is re-evaluated at every check (design
+    impact: free fall from the cloud's top). Returns the end state and every check's
+    (DEM step count, unbalanced force, grain-grain contacts, DEM step [s])."""
     p = st.params
     prog.start_stage(stage)
-    grains = set(st.ids)
-    counts = []
+    counts, checks = [], []
     t0 = O.time
     v_fall = math.sqrt(2 * p["g"] * cloud_height(st))
     while True:
-        O.dt = dem_step(st, v_fall)
-        O.run(p["dry_check_steps"], True)
-        unb = utils.unbalancedForce()
-        counts.append(contact_count(grains))
+        dry.run(p["dry_check_steps"], dem_step(st, v_fall, dry))
+        unb, n = dry.balance()
+        counts.append(n)
+        checks.append((O.iter, unb, n, O.dt))
         win = counts[-p["dry_window"]:]
         stable = len(win) == p["dry_window"] and max(win) - min(win) <= 0.01 * max(win)
         prog.update(O.iter, O.time, done=O.time - t0, total=p["dry_max_time"], force=True,
                     extra="unbalanced=%.3g contacts=%d dt=%.3g" % (unb, counts[-1], O.dt))
+        end = dict(stage=stage, time=O.time - t0, unbalanced=unb, contacts=counts[-1], dt=O.dt, checks=checks)
         if unb < p["dry_tol"] and stable:
-            return dict(stage=stage, reached=True, time=O.time - t0, unbalanced=unb, contacts=counts[-1], dt=O.dt)
+            return dict(end, reached=True)
         if O.time - t0 > p["dry_max_time"]:
             print("[column] warning: %s: equilibrium not reached within %.3g s (unbalanced %.3g, contacts %s)"
                   % (stage, p["dry_max_time"], unb, win), file=sys.stderr)
-            return dict(stage=stage, reached=False, time=O.time - t0, unbalanced=unb, contacts=counts[-1], dt=O.dt)
+            return dict(end, reached=False)
 
 
 def grain_arrays(ids):
@@ -527,15 +545,26 @@ def dry_state(st, prog):
     """Deposition (deposition_mu), then friction mu / mu_wall, each to equilibrium; saved to
     checkpoint/dry.* for --dry-from."""
     w0, c0 = time.time(), time.process_time()
+    p = st.params
     build_scene(st)
-    st.dry = [dry_equilibrium(st, "deposition (mu = %.2g)" % st.params["deposition_mu"], prog)]
-    set_friction(st.params, st.ids)
-    st.dry.append(dry_equilibrium(st, "friction mu = %.2g" % st.params["mu"], prog))
+    dry = SerialDry(st.ids) if _MPI is None else _MPI.MpiDry(O, st.ids)
+    if _MPI is not None:
+        print("[column] --mpi: the dry stages on %d DEM workers, %s grains each"
+              % (len(dry.per_worker), "/".join(map(str, dry.per_worker))), file=sys.stderr, flush=True)
+    st.dry = [dry_equilibrium(st, dry, "deposition (mu = %.2g)" % p["deposition_mu"], prog)]
+    dry.set_friction(p["mu"], p["mu_wall"])
+    st.dry.append(dry_equilibrium(st, dry, "friction mu = %.2g" % p["mu"], prog))
+    dry.finish()
     st.wall_dry, st.cpu_dry = time.time() - w0, time.process_time() - c0
     ck = os.path.join(st.out, "checkpoint")
     os.makedirs(ck, exist_ok=True)
+    scene = os.path.join(ck, "dry.bin.gz")
     O.save(os.path.join(ck, "dry.tmp.bin.gz"))
-    os.replace(os.path.join(ck, "dry.tmp.bin.gz"), os.path.join(ck, "dry.bin.gz"))
+    os.replace(os.path.join(ck, "dry.tmp.bin.gz"), scene)
+    if _MPI is not None:  # the merged scene, without mpy's subdomains: what --dry-from would load
+        O.load(scene)
+        fy.strip_subdomains(O)
+        engines(p, p["damping"])
     write_json(os.path.join(ck, "dry.json"), dict(params={k: st.params.get(k) for k in DRY_KEYS}, ids=st.ids,
                                                   dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry,
                                                   run_params=st.params))  # --resume before the first stage
@@ -579,6 +608,7 @@ def run_params_of(run_dir):
 
 def load_dry_state(st, dry):
     O.load(dry["scene"])
+    fy.strip_subdomains(O)  # a dry state of an --mpi run holds yade.mpy's subdomain bodies
     engines(st.params, st.params["damping"])
     st.ids, st.dry = dry["ids"], dry["dry"]
     st.wall_dry, st.cpu_dry = dry["wall_dry"], dry["cpu_dry"]

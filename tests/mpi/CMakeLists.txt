@@ -19,7 +19,11 @@ set(drv ${CMAKE_CURRENT_SOURCE_DIR}/column_mpi.py)
 add_test(NAME mpi_exchange_roundoff
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/exchange_roundoff.py ${YADE_EXECUTABLE}
                  ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_scene.py ${dir}/exchange)
-# The column runs start from the dry state of the column_run test (tests/column).
+# The dry stages on the workers against the serial column_run test (tests/column).
+add_test(NAME mpi_column_deposition
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${drv} deposition ${YADE_EXECUTABLE} ${MPIEXEC_EXECUTABLE} ${script}
+                 ${CMAKE_BINARY_DIR}/tests/column/unbroken ${dir}/deposition)
+# The other column runs start from the dry state of the column_run test.
 add_test(NAME mpi_column_kill
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${drv} kill ${YADE_EXECUTABLE} ${MPIEXEC_EXECUTABLE} ${script}
                  ${CMAKE_BINARY_DIR}/tests/column/unbroken ${dir}/column)
@@ -30,10 +34,10 @@ add_test(NAME mpi_column_serial
                  ${CMAKE_BINARY_DIR}/tests/column/unbroken ${dir}/serial)
 add_test(NAME mpi_column_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${drv} compare $<TARGET_FILE:fluidise> ${dir}/column ${dir}/serial)
-set_tests_properties(mpi_column_kill mpi_column_serial PROPERTIES FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(mpi_column_deposition mpi_column_kill mpi_column_serial PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(mpi_column_kill PROPERTIES FIXTURES_SETUP mpi_killed)
 set_tests_properties(mpi_column_resume PROPERTIES FIXTURES_REQUIRED mpi_killed FIXTURES_SETUP mpi_resumed)
 set_tests_properties(mpi_column_serial PROPERTIES FIXTURES_SETUP mpi_serial)
 set_tests_properties(mpi_column_compare PROPERTIES FIXTURES_REQUIRED "mpi_resumed;mpi_serial")
-set_tests_properties(mpi_exchange_roundoff mpi_column_kill mpi_column_resume mpi_column_serial mpi_column_compare
+set_tests_properties(mpi_exchange_roundoff mpi_column_deposition mpi_column_kill mpi_column_resume mpi_column_serial mpi_column_compare
                      PROPERTIES LABELS "mpi;yade" TIMEOUT 900 ENVIRONMENT "${env}" RUN_SERIAL TRUE)

@@ -1,12 +1,25 @@
 # SPDX-License-Identifier: MIT
 """The fluidisation column with --mpi (real mpiexec, 3 ranks oversubscribed on the test machine's cores).
 
-usage: column_mpi.py kill    YADE MPIEXEC SCRIPT DRY_RUN OUT     (distributed run, one worker killed)
+usage: column_mpi.py deposition YADE MPIEXEC SCRIPT SERIAL_RUN OUT  (dry stages distributed, then hydrostatic)
+       column_mpi.py kill    YADE MPIEXEC SCRIPT DRY_RUN OUT     (distributed run, one worker killed)
        column_mpi.py resume  YADE MPIEXEC SCRIPT OUT             (--resume OUT --mpi to the end)
        column_mpi.py serial  YADE SCRIPT DRY_RUN OUT             (the serial twin)
        column_mpi.py compare CLI MPI_OUT SERIAL_OUT
 
-All runs start from the test preset's dry, frictional state (--dry-from the column_run test's output)
+deposition: the whole test column's dry stages under mpiexec (deposition and friction on the workers,
+fluidise.mpi.MpiDry), the hydrostatic stage on a fresh split of the saved dry state, against the serial run
+of the same preset (the column_run test). The first equilibrium check, 2000 DEM steps into the deposition,
+must give the serial run's grain-grain contact count exactly and its unbalanced force within 1e-6 relative:
+the distributed sums of fluidise.yade.force_balance are YADE's unbalancedForce (tested to 1e-12 in
+tests/yade_engine/yade_force_balance.py), and the trajectories have not yet diverged (they differ by the
+summation order's round-off, which the falling grains' collisions amplify: measured 1.6e-9, with 553
+contacts in both). After that the two depositions are two realisations of the same random process, so the
+dry state is compared against the spread of serial depositions over seeds (test preset, seeds 7-10, measured
+max - min: porosity 0.0086, Z = 2 x grain contacts / grains 0.05): both equilibria reached, porosity within
+0.01 and Z within 0.1 of the serial run (measured: 0.0037 and 0.023).
+
+The other runs start from the test preset's dry, frictional state (--dry-from the column_run test's output)
 with the same short wet protocol (OPTIONS): hydrostatic, then i_o = 0.5 and 0.8 x Terzaghi's i_cr, both
 below the onset, where the bed stays a static packing (at and above the onset the bed flows and the
 two runs can only be compared over an ensemble of seeds, far beyond a ctest's minutes).
@@ -70,6 +83,47 @@ def rank_pid(parent, rank):
         if ("OMPI_COMM_WORLD_RANK=%d" % rank).encode() in env:
             return int(d)
     return None
+
+
+def deposition(yade, mpiexec, script, serial_run, out):
+    subprocess.run(["rm", "-rf", out])
+    opts = ["--preset", "test", "--stop-after", "0", "--set", "stage_min_time=0.005", "--set", "stage_max_time=0.01"]
+    r = subprocess.run(mpi_cmd(yade, mpiexec, script, *opts, "--out", out, "--mpi"), capture_output=True, text=True,
+                       env=ENV, timeout=900)
+    log = r.stdout + r.stderr
+    if r.returncode != 0:
+        sys.exit("FAIL: the distributed run exit %d\n%s" % (r.returncode, log[-3000:]))
+    failures = []
+    if "--mpi: the dry stages on 2 DEM workers" not in log:
+        failures.append("the log does not say that the dry stages ran on the 2 workers")
+
+    def dry_of(run):
+        with open(os.path.join(run, "checkpoint", "dry.json")) as f:
+            j = json.load(f)
+        with open(os.path.join(run, "checkpoint", "meta.json")) as f:
+            return j, json.load(f)
+
+    dm, mm = dry_of(out)
+    ds, ms = dry_of(serial_run)
+    if dm["ids"] != ds["ids"]:
+        failures.append("the grains' ids differ from the serial run's")
+    if [d["reached"] for d in dm["dry"]] != [True, True]:
+        failures.append("dry equilibria reached: %s" % [(d["stage"], d["reached"]) for d in dm["dry"]])
+    (it_m, unb_m, n_m, _), (it_s, unb_s, n_s, _) = dm["dry"][0]["checks"][0], ds["dry"][0]["checks"][0]
+    print("first check: DEM step %d / %d, unbalanced %.12g / %.12g (rel diff %.3g), contacts %d / %d"
+          % (it_m, it_s, unb_m, unb_s, abs(unb_m - unb_s) / unb_s, n_m, n_s))
+    if it_m != it_s or n_m != n_s or not abs(unb_m - unb_s) <= 1e-6 * unb_s:
+        failures.append("the first check differs from the serial run's")
+    n = len(dm["ids"])
+    for what, a, b, tol in (("porosity", mm["bed"]["porosity"], ms["bed"]["porosity"], 0.01),
+                            ("Z dry (2 x grain contacts / grains)", 2.0 * dm["dry"][1]["contacts"] / n,
+                             2.0 * ds["dry"][1]["contacts"] / n, 0.1)):
+        print("%-40s mpi %.6g serial %.6g  diff %.3g (tol %g)" % (what, a, b, abs(a - b), tol))
+        if not abs(a - b) <= tol:
+            failures.append(what)
+    if failures:
+        sys.exit("FAIL: " + "; ".join(failures) + "\n" + log[-3000:])
+    print("OK: the dry stages on the workers")
 
 
 def kill(yade, mpiexec, script, dry, out):
@@ -199,4 +253,4 @@ def compare(cli, mpi_out, serial_out):
 
 if __name__ == "__main__":
     mode, args = sys.argv[1], sys.argv[2:]
-    dict(kill=kill, resume=resume, serial=serial, compare=compare)[mode](*args)
+    dict(deposition=deposition, kill=kill, resume=resume, serial=serial, compare=compare)[mode](*args)

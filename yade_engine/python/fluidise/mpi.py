@@ -4,10 +4,11 @@
 Launch: ``mpiexec -n N yade -n -x script.py`` with N >= 2. Every rank runs the script; the workers
 (ranks 1..N-1) call :func:`serve` right after their imports and from then on only execute what the
 master (rank 0) sends them through mpy's command loop (``mpy.mpirun``, ``mpy.mergeScene`` and the
-worker functions of this module). The master builds the scene as in a serial run, gives each grain to a
-worker (:func:`distribute`, ``Body.subdomain``) and couples the fluid with :class:`MpiPsmEngine`,
-a :class:`fluidise.yade.PsmEngine` whose DEM runs under ``mpy.mpirun``. The Coupler knows no MPI and
-no YADE: it gets and returns the same arrays as in the serial engine.
+worker functions of this module). The master builds the scene as in a serial run and gives each grain to
+a worker (:func:`distribute`, ``Body.subdomain``); :class:`MpiDry` runs the dry stages (deposition,
+friction) under ``mpy.mpirun``, and :class:`MpiPsmEngine`, a :class:`fluidise.yade.PsmEngine` whose DEM
+runs under ``mpy.mpirun``, couples the fluid. The Coupler knows no MPI and no YADE: it gets and returns
+the same arrays as in the serial engine.
 
 The exchange, once per LBM step, inside YADE's engine loop (the engine's PyRunner, every n_sub DEM
 steps, just before NewtonIntegrator, on every rank at the same iteration): each worker packs the
@@ -44,7 +45,7 @@ import numpy as np
 
 from yade import mpy
 
-from .yade import PsmEngine, stable_dem_step
+from .yade import PsmEngine, force_balance, set_friction, stable_dem_step, unbalanced_of
 
 MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
 comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split once, the same ranks)
@@ -190,14 +191,17 @@ NODE_CORES = 16              # cores of the master's node the lattice can use
 
 def projection(n_grains, cells, n_sub, lbm_steps, serial_hours, cores, overhead=O_MPY_DEDICATED):
     """Wall-time estimate [h] of a run with the DEM on ``cores`` - 1 workers (from the serial estimate's
-    numbers: fluidise.column.estimate's n_sub, lbm_steps_max, hours_max). The dry deposition stays on the
-    master (it is not distributed): its share of the serial estimate is kept as it is."""
+    numbers: fluidise.column.estimate's n_sub, lbm_steps_max, hours_max). The dry stages (deposition,
+    friction) are DEM only, on the same workers: their share of the serial estimate is DEM steps of
+    C_DEM N each, which become C_DEM N / W + overhead (the checks between them, one collective per
+    dry_check_steps DEM steps, are left out)."""
     w = max(1, cores - 1)
     t_dem = n_sub * (C_DEM * n_grains / w + overhead)
     t_ex = C_EX_WORKER * n_grains / w + C_EX_MASTER * n_grains
     t_fluid = cells / (R_CELL * min(cores, NODE_CORES))
     serial_wet = lbm_steps * (cells / (2 * R_CELL) + n_sub * n_grains * C_DEM)
-    dry = max(0.0, serial_hours * 3600 - serial_wet)
+    dry_steps = max(0.0, serial_hours * 3600 - serial_wet) / (C_DEM * n_grains)
+    dry = dry_steps * (C_DEM * n_grains / w + overhead)
     wet = lbm_steps * (t_dem + t_ex + t_fluid)
     return dict(cores=cores, workers=w, hours=(wet + dry) / 3600, wet_hours=wet / 3600, dry_hours=dry / 3600,
                 per_lbm_step=dict(dem=t_dem, exchange=t_ex, fluid=t_fluid))
@@ -212,8 +216,74 @@ def estimate_note(n_grains, cells, est, ranks=None):
         b = projection(n_grains, cells, est["n_sub"], est["lbm_steps_max"], est["hours_max"], cores, O_MPY_MEASURED)
         rows.append("%d cores %.3g h (%.3g h at this VM's mpy overhead)" % (cores, a["hours"], b["hours"]))
     dry = projection(n_grains, cells, est["n_sub"], est["lbm_steps_max"], est["hours_max"], ranks)["dry_hours"]
-    return ("[column] --mpi estimate (DEM of the coupled stages on cores - 1 workers, deposition %.3g h serial on "
-            "rank 0): %s" % (dry, "; ".join(rows)))
+    return ("[column] --mpi estimate (the DEM on cores - 1 workers, the dry stages %.3g h of it on this job's "
+            "ranks): %s" % (dry, "; ".join(rows)))
+
+
+# ---- the dry stages (deposition, friction) ----------------------------------------------------------
+class MpiDry:
+    """The dry DEM of the column (deposition to equilibrium, then friction) on the workers: the same
+    calls as a serial dry stage, each a collective of the workers. Build it while the master holds the
+    whole scene; ``run`` splits it at its first call. ``finish`` brings the scene back to the master and
+    forgets the split (the workers' scenes included), so that the coupled stages split the dry state
+    afresh, as they do for a dry state loaded with --dry-from.
+
+    The unbalanced force is YADE's (``utils.unbalancedForce``: mean |F + m g| over the grains / mean
+    contact force), added up from the workers' parts (``fluidise.yade.force_balance``); the DEM step is
+    the smallest of the workers' stable steps (``local_contacts``), the serial rule per grain."""
+
+    def __init__(self, O, ids):
+        self.O, self.ids = O, list(ids)
+        self.per_worker = distribute(O, self.ids)
+        mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].register_worker(None, %r, False)" % self.ids,
+                        wait=True)
+
+    def run(self, steps, dt):
+        """``steps`` DEM steps of ``dt`` [s] on the workers (the master steps its walls alongside)."""
+        self.O.dt = dt
+        if getattr(self.O, "splittedOnce", False):  # the workers got O.dt with the scene at the first split
+            mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].set_dt(%r)" % dt, wait=True)
+        mpy.mpirun(steps)
+
+    def balance(self):
+        """(unbalanced force, grain-grain contacts) of the whole scene."""
+        if not is_split(self.O):
+            return unbalanced_of([force_balance(self.O, self.ids)])
+        return unbalanced_of(mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_balance()", wait=True))
+
+    def stable_step(self, young, poisson, v_design):
+        if not is_split(self.O):
+            return stable_dem_step(self.O, self.ids, young, poisson, v_design)
+        return min(mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_contacts(%r, %r, %r)"
+                                   % (young, poisson, v_design), wait=True))
+
+    def set_friction(self, mu, mu_wall):
+        """fluidise.yade.set_friction on the master's scene and, once split, on every worker's."""
+        set_friction(self.O, self.ids, mu, mu_wall)
+        if is_split(self.O):
+            mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].local_set_friction(%r, %r)" % (mu, mu_wall),
+                            wait=True)
+
+    def finish(self):
+        """The whole scene on the master (``mpy.mergeScene``: bodies, states, contacts with their shear
+        history); then every rank forgets the split. The master's scene keeps mpy's subdomain bodies and
+        engines: save it, then load it (``fluidise.yade.strip_subdomains``) before the next split."""
+        if is_split(self.O):
+            mpy.mergeScene()
+        mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].forget_split()", wait=True)
+        self.O.splittedOnce = False
+        self.O.splitted = False
+
+
+def forget_split():
+    """On a worker: drop the scene and the split, so that the master's next mpirun sends a new scene."""
+    global _worker
+    from yade import O
+    O.reset()
+    O.splittedOnce = False
+    O.splitted = False
+    _worker = None
+    return rank
 
 
 # ---- the master's engine ------------------------------------------------------------------------
@@ -376,7 +446,26 @@ def register_worker(name, ids, torque):
     """The worker's twin of the master's engine, under the name its PyRunner command calls."""
     global _worker
     _worker = _Worker(ids, torque)
-    setattr(builtins, name, _worker)
+    if name:
+        setattr(builtins, name, _worker)
+    return rank
+
+
+def set_dt(dt):
+    from yade import O
+    O.dt = dt
+    return rank
+
+
+def local_balance():
+    """This worker's part of the unbalanced force (fluidise.yade.force_balance over the grains it owns)."""
+    from yade import O
+    return force_balance(O, _worker.ids, _worker.own())
+
+
+def local_set_friction(mu, mu_wall):
+    from yade import O
+    set_friction(O, _worker.ids, mu, mu_wall)
     return rank
 
 

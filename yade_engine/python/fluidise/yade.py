@@ -264,6 +264,55 @@ def strip_subdomains(O):
     return len(gone)
 
 
+def set_friction(O, ids, mu, mu_wall):
+    """Friction coefficient ``mu`` on every real grain-grain contact and ``mu_wall`` on every grain-wall
+    contact of the scene ``O`` (``ids``: the grains), and the same for new contacts (the material
+    labelled "grains" gets mu, every other material mu_wall)."""
+    import math
+    for m in O.materials:
+        m.frictionAngle = math.atan(mu if m.label == "grains" else mu_wall)
+    grains = set(ids)
+    for it in O.interactions:
+        if it.isReal:
+            it.phys.tangensOfFrictionAngle = mu if (it.id1 in grains and it.id2 in grains) else mu_wall
+
+
+def force_balance(O, ids, owned=None):
+    """The sums behind YADE's ``utils.unbalancedForce`` over a part of the scene, so that the parts of a
+    distributed scene add up to the whole one: (sum over the dynamic bodies of ``owned`` of |F + m g|,
+    their number, sum over the real contacts counted here of |F_n + F_s|, their number, the grain-grain
+    contacts among them). A contact is counted by the owner of its lower grain id (``ids``: the grains;
+    ``owned``: this part's grains, all of ``ids`` by default). unbalanced force = (F / n) / (C / m)."""
+    grains = set(ids)
+    owned = grains if owned is None else set(owned)
+    gx, gy, gz = gravity_of(O)
+    f_sum, n_f = 0.0, 0
+    for i in owned:
+        b = O.bodies[i]
+        if not b.dynamic:
+            continue
+        f, m = O.forces.f(i), b.state.mass
+        f_sum += ((f[0] + m * gx) ** 2 + (f[1] + m * gy) ** 2 + (f[2] + m * gz) ** 2) ** 0.5
+        n_f += 1
+    c_sum, n_c, n_gg = 0.0, 0, 0
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        pair = [x for x in (it.id1, it.id2) if x in grains]
+        if not pair or min(pair) not in owned:
+            continue
+        c_sum += (it.phys.normalForce + it.phys.shearForce).norm()
+        n_c += 1
+        n_gg += len(pair) == 2
+    return f_sum, n_f, c_sum, n_c, n_gg
+
+
+def unbalanced_of(parts):
+    """(unbalanced force, grain-grain contacts) of the scene whose parts' ``force_balance`` are ``parts``."""
+    f, n, c, m, gg = (sum(x) for x in zip(*parts))
+    return (f / n) / (c / m) if n and m and c > 0 else float("nan"), int(gg)
+
+
 def contact_state(O, ids):
     """Arrays of the real contacts of the scene ``O`` (body indices into ids, -1 for walls and bodies not in
     ids) and their overlaps / d."""

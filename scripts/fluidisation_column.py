@@ -23,7 +23,9 @@ Stages (each printed with progress on stderr):
      next to the paper's values.
 --dry-from RUN_DIR starts from the dry, frictional state another run saved (RUN_DIR/checkpoint/dry.*):
 the parameters that shape it (grains, stiffness, friction, deposition) must be the same; the wet ones
-(lattice, fluid model, wet damping, stages) may differ. The convergence study uses it.
+(lattice, fluid model, wet damping, stages) may differ. The convergence study uses it. The state is
+YADE's save (dry.bin.gz) or, without it, its compact copy dry.npz (fluidise.yade.save_state, a quarter
+of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside it.
 Output in DIR (default results/column-<preset>): snapshots/*.h5 (with --fields also the lattice's 3D
 fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chains at rest, at onset and
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
@@ -266,15 +268,19 @@ def packing_params(p, path):
 
 
 # ---- DEM scene ----------------------------------------------------------------------------------
-def build_scene(st):
-    """Grains (a deposition cloud from the sieve curve, or --packing) inside the walls of the column."""
+def build_scene(st, make_grains=None):
+    """Grains (a deposition cloud from the sieve curve, --packing, or ``make_grains(material)``, which
+    returns their ids) inside the walls of the column."""
     p, L = st.params, st.geometry.L
     O.reset()
     grains = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
                                          frictionAngle=math.atan(p["deposition_mu"]), label="grains"))
     walls = O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
                                         frictionAngle=math.atan(p["deposition_mu"]), label="walls"))
-    ids = packing_grains(p, grains) if p.get("packing") else cloud_grains(st, grains)
+    if make_grains is not None:
+        ids = make_grains(grains)
+    else:
+        ids = packing_grains(p, grains) if p.get("packing") else cloud_grains(st, grains)
     for w in (utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
               utils.wall((L, 0, 0), axis=0, sense=-1, material=walls),
               utils.wall((0, 0, 0), axis=1, sense=1, material=walls),
@@ -561,6 +567,7 @@ def dry_state(st, prog):
     scene = os.path.join(ck, "dry.bin.gz")
     O.save(os.path.join(ck, "dry.tmp.bin.gz"))
     os.replace(os.path.join(ck, "dry.tmp.bin.gz"), scene)
+    fy.save_state(O, st.ids, os.path.join(ck, "dry.npz"))  # the compact copy (--dry-from without dry.bin.gz)
     if _MPI is not None:  # the merged scene, without mpy's subdomains: what --dry-from would load
         O.load(scene)
         fy.strip_subdomains(O)
@@ -585,6 +592,10 @@ def read_dry_state(st, run_dir):
         raise ColumnError("--dry-from %s: its dry state has other %s" % (run_dir, ", ".join(
             "%s (%r, here %r)" % (k, j["params"].get(k), ours.get(k)) for k in diff)))
     j["scene"] = os.path.join(ck, "dry.bin.gz")
+    if not os.path.exists(j["scene"]):  # the compact DEM state (fluidise.yade.save_state) will do
+        j["scene"] = os.path.join(ck, "dry.npz")
+        if not os.path.exists(j["scene"]):
+            raise ColumnError("--dry-from %s: %s has dry.json but neither dry.bin.gz nor dry.npz" % (run_dir, ck))
     return j
 
 
@@ -607,9 +618,21 @@ def run_params_of(run_dir):
 
 
 def load_dry_state(st, dry):
-    O.load(dry["scene"])
-    fy.strip_subdomains(O)  # a dry state of an --mpi run holds yade.mpy's subdomain bodies
-    engines(st.params, st.params["damping"])
+    p = st.params
+    if dry["scene"].endswith(".npz"):  # the compact state: the column rebuilt around the saved grains
+        try:
+            state = fy.load_state(dry["scene"])
+            build_scene(st, lambda material: fy.restore_grains(O, state, material))
+            fy.set_friction(O, dry["ids"], p["mu"], p["mu_wall"])
+            fy.restore_contacts(O, state)
+        except ValueError as e:
+            raise ColumnError("--dry-from: %s" % e)
+        if list(state["ids"]) != list(dry["ids"]):
+            raise ColumnError("--dry-from: %s holds other grains than its dry.json" % dry["scene"])
+    else:
+        O.load(dry["scene"])
+        fy.strip_subdomains(O)  # a dry state of an --mpi run holds yade.mpy's subdomain bodies
+        engines(p, p["damping"])
     st.ids, st.dry = dry["ids"], dry["dry"]
     st.wall_dry, st.cpu_dry = dry["wall_dry"], dry["cpu_dry"]
     print("[column] dry state from %s (%d grains)" % (dry["scene"], len(st.ids)), file=sys.stderr)

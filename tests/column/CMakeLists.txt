@@ -17,6 +17,8 @@ add_test(NAME column_physics
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py ${dir}/unbroken)
 add_test(NAME column_resume_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py compare ${dir}/unbroken ${dir}/resumed)
+add_test(NAME column_compact_dry
+         COMMAND sh -c "'${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compact '${YADE_EXECUTABLE}' '${script}' '${dir}/unbroken' '${dir}/compact' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compare '${dir}/unbroken' '${dir}/compact/run'")
 add_test(NAME column_from_packing
          COMMAND sh -c "rm -rf '${dir}/from-packing' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --packing '${dir}/unbroken/snapshots/00_hydrostatic.h5' --stop-after 0 --out '${dir}/from-packing' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_from_packing.py' '${dir}/unbroken' '${dir}/from-packing'")
 # The same column between frictionless walls: the one-dimensional Terzaghi reference (sigma'/sigma'0 =
@@ -24,11 +26,11 @@ add_test(NAME column_from_packing
 add_test(NAME column_frictionless
          COMMAND sh -c "rm -rf '${dir}/frictionless' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --out '${dir}/frictionless' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py' '${dir}/frictionless' --frictionless")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing PROPERTIES FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(column_from_packing column_compact_dry PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
-set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing
+set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
                      column_frictionless PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 

@@ -4,7 +4,12 @@ checkpoint: a long deposition must not be lost), resume it with --resume, SIGKIL
 is checkpointed, resume it up to the next stage, and (mode ``compare``) check that stage against an
 unbroken run (to round-off: see the tolerances in compare()).
 
+Mode ``compact``: the unbroken run's compact dry state alone (checkpoint/dry.json and dry.npz, no YADE
+save: fluidise.yade.save_state) as --dry-from, up to the hydrostatic stage; ``compare`` then checks that
+stage's snapshot against the unbroken run's with the same tolerances.
+
 usage: /usr/bin/python3 tests/column/column_resume.py run YADE SCRIPT DIR
+       /usr/bin/python3 tests/column/column_resume.py compact YADE SCRIPT UNBROKEN_DIR DIR
        /usr/bin/python3 tests/column/column_resume.py compare UNBROKEN_DIR DIR
 """
 import json
@@ -55,16 +60,33 @@ def run(yade, script, d):
         f.write(str(k + 1))
 
 
+def compact(yade, script, unbroken, d):
+    import shutil
+    shutil.rmtree(d, ignore_errors=True)
+    ck = os.path.join(d, "dry", "checkpoint")
+    os.makedirs(ck)
+    for f in ("dry.json", "dry.npz"):
+        shutil.copy(os.path.join(unbroken, "checkpoint", f), ck)
+    run_dir = os.path.join(d, "run")
+    r = subprocess.run([yade, "-n", "-x", script, "--preset", "test", "--dry-from", os.path.join(d, "dry"),
+                        "--stop-after", "0", "--out", run_dir])
+    if r.returncode != 0:
+        raise SystemExit("--dry-from the compact dry state failed with exit %d" % r.returncode)
+    with open(os.path.join(run_dir, "resumed_stage"), "w") as f:
+        f.write("0")
+
+
 def compare(unbroken, d):
     from fluidise.snapshot import read_snapshot
     import numpy as np
     with open(os.path.join(d, "resumed_stage")) as f:
         k = int(f.read())
-    name = "%02d_stage%d.h5" % (k, k)
+    name = "%02d_stage%d.h5" % (k, k) if k > 0 else "00_hydrostatic.h5"
     a = read_snapshot(os.path.join(unbroken, "snapshots", name))
     b = read_snapshot(os.path.join(d, "snapshots", name))
     # Reference: the unbroken run. Not bitwise: the fluid state is restored bit for bit and YADE's binary
-    # save keeps every double, but O.load rebuilds the interaction container in another order, so each
+    # save keeps every double (the compact state every double the forces depend on), but O.load (or the
+    # compact state's restore) rebuilds the interaction container in another order, so each
     # grain's contact forces are summed in another order (round-off, 1e-16 relative) and one stage of
     # ~600 LBM / 6600 DEM steps amplifies that. Tolerances: 1e-12 m in position (3e-9 of the smallest
     # grain; measured 1.5e-16 m), 1e-9 m/s (measured 3.5e-15), 1e-6 rad/s in angular velocity (grains
@@ -102,12 +124,14 @@ def compare(unbroken, d):
         bad.append("time/step differ: %r/%r vs %r/%r" % (a["time"], a["step"], b["time"], b["step"]))
     if bad:
         raise SystemExit("stage %d after resume != unbroken run: %s" % (k, "; ".join(bad)))
-    print("stage %d after kill + resume matches the unbroken run (%d grains, %d contacts)"
-          % (k, len(a["id"]), len(pa)))
+    print("stage %d of %s matches the unbroken run (%d grains, %d contacts)"
+          % (k, d, len(a["id"]), len(pa)))
 
 
 if __name__ == "__main__":
     if sys.argv[1] == "run":
         run(*sys.argv[2:5])
+    elif sys.argv[1] == "compact":
+        compact(*sys.argv[2:6])
     else:
         compare(*sys.argv[2:4])

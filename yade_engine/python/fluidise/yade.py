@@ -313,6 +313,109 @@ def unbalanced_of(parts):
     return (f / n) / (c / m) if n and m and c > 0 else float("nan"), int(gg)
 
 
+# ---- a compact, portable DEM state --------------------------------------------------------------
+def save_state(O, ids, path):
+    """The DEM state of a scene of spheres and fixed walls in a compact NumPy file (``path``, .npz, written to
+    a temporary name and renamed): per grain of ``ids`` its radius, position, velocity, angular velocity and
+    orientation (axis, angle); per real contact its two body ids and the elastic part of the Hertz-Mindlin
+    shear force (``MindlinPhys.shearElastic``, the contact's memory: YADE's law recomputes the stiffnesses,
+    the normal force and the viscous parts from the overlap and the velocities every step), its friction
+    coefficient, and the law's last stiffnesses (the DEM step reads them) and normal force (what a reader of
+    the contacts sees before the next step); the shear displacements kept for YADE's energy bookkeeping are
+    not saved (they do not enter the forces: a restored test column gives the loaded one's hydrostatic stage
+    bit for bit without them); and the scene's time, step count and DEM step. About 140 B per grain and 80 B
+    per contact, a quarter of YADE's O.save, and readable without YADE. :func:`restore_contacts` rebuilds the
+    contacts."""
+    bodies = [O.bodies[i] for i in ids]
+    pairs, shear, mu, k, fn = [], [], [], [], []
+    for it in O.interactions:
+        if it.isReal:
+            ph = it.phys
+            pairs.append((it.id1, it.id2))
+            e, f = ph.shearElastic, ph.normalForce
+            shear.append((e[0], e[1], e[2]))
+            fn.append((f[0], f[1], f[2]))
+            k.append((ph.kn, ph.ks))
+            mu.append(ph.tangensOfFrictionAngle)
+    ori = []
+    for b in bodies:  # axis and angle: minieigen's Quaternion indexes (x, y, z, w) but is built from (w, x, y, z)
+        axis, angle = b.state.ori.toAxisAngle()
+        ori.append((axis[0], axis[1], axis[2], angle))
+    arrays = dict(ids=np.asarray(ids, dtype=np.int64),
+                  radius=np.array([b.shape.radius for b in bodies]),
+                  position=np.array([tuple(b.state.pos) for b in bodies]).reshape(-1, 3),
+                  velocity=np.array([tuple(b.state.vel) for b in bodies]).reshape(-1, 3),
+                  angular_velocity=np.array([tuple(b.state.angVel) for b in bodies]).reshape(-1, 3),
+                  orientation=np.array(ori).reshape(-1, 4),
+                  contact_ids=np.array(pairs, dtype=np.int32).reshape(-1, 2),
+                  shear_elastic=np.array(shear).reshape(-1, 3), friction=np.array(mu),
+                  stiffness=np.array(k).reshape(-1, 2), normal_force=np.array(fn).reshape(-1, 3),
+                  time=np.float64(O.time), iter=np.int64(O.iter), dt=np.float64(O.dt))
+    tmp = path + ".tmp.npz"
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+
+
+def load_state(path):
+    """The arrays of :func:`save_state` (a dict); ValueError naming the file and what is missing."""
+    keys = ("ids", "radius", "position", "velocity", "angular_velocity", "orientation", "contact_ids",
+            "shear_elastic", "friction", "stiffness", "normal_force", "time", "iter", "dt")
+    try:
+        with np.load(path) as f:
+            missing = [k for k in keys if k not in f.files]
+            if missing:
+                raise ValueError("%s: not a DEM state (no %s)" % (path, ", ".join(missing)))
+            return {k: f[k] for k in keys}
+    except (OSError, EOFError) as e:
+        raise ValueError("%s: cannot read the DEM state (%s)" % (path, e))
+
+
+def restore_grains(O, state, material):
+    """Append the saved grains of ``state`` (:func:`load_state`) to the scene ``O`` as spheres of
+    ``material`` (mass and inertia from its density, as when they were made) with their saved position,
+    velocity, angular velocity and orientation. The scene must give them their saved ids (append them
+    first, as they were); ValueError otherwise. Returns the ids."""
+    from yade import utils
+    from yade.minieigenHP import Quaternion, Vector3
+    ids = []
+    for i, r, x, v, w, q in zip(state["ids"].tolist(), state["radius"].tolist(), state["position"].tolist(),
+                                state["velocity"].tolist(), state["angular_velocity"].tolist(),
+                                state["orientation"].tolist()):
+        b = utils.sphere(tuple(x), r, material=material)
+        k = O.bodies.append(b)
+        if k != i:
+            raise ValueError("the saved grain %d would get id %d here: restore the grains into an empty scene"
+                             % (i, k))
+        b.state.vel, b.state.angVel = tuple(v), tuple(w)
+        b.state.ori = Quaternion(Vector3(q[0], q[1], q[2]), q[3])
+        ids.append(k)
+    return ids
+
+
+def restore_contacts(O, state):
+    """Give the scene ``O``, whose bodies stand where ``state`` (:func:`load_state`) saw them, the saved
+    contacts: each is created with YADE's own functors (``utils.createInteraction``: geometry from the
+    positions, Hertz-Mindlin parameters from the materials) and gets its saved elastic shear force, friction
+    coefficient, stiffnesses and normal force back; the scene gets the saved time, step count and DEM step.
+    Raises ValueError if a saved contact cannot be made (its bodies do not touch)."""
+    from yade import utils
+    # the scene's time and step count first: Scene.updateAttrs (they are read-only otherwise) clears the
+    # interactions
+    O._sceneObj.updateAttrs(dict(time=float(state["time"]), iter=int(state["iter"])))
+    O.dt = float(state["dt"])
+    for (a, b), e, mu, k, fn in zip(state["contact_ids"].tolist(), state["shear_elastic"].tolist(),
+                                    state["friction"].tolist(), state["stiffness"].tolist(),
+                                    state["normal_force"].tolist()):
+        try:
+            it = utils.createInteraction(int(a), int(b))
+        except RuntimeError as err:
+            raise ValueError("contact %d-%d of the saved state: %s" % (a, b, err))
+        ph = it.phys
+        ph.shearElastic = ph.shearForce = tuple(e)
+        ph.tangensOfFrictionAngle = mu
+        ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)  # the law's last values (the DEM step reads them)
+
+
 def contact_state(O, ids):
     """Arrays of the real contacts of the scene ``O`` (body indices into ids, -1 for walls and bodies not in
     ids) and their overlaps / d."""

@@ -5,10 +5,13 @@ itself. ``--dry-from`` accepts a checkpoint/ with dry.json and dry.npz only.
 
 usage: yade -n -x scripts/compact_dry_state.py RUN_DIR
 """
+import inspect
 import json
 import os
 import sys
 
+_here = os.path.dirname(os.path.abspath(inspect.getframeinfo(inspect.currentframe()).filename))
+sys.path.append(os.path.join(_here, "..", "build", "python"))  # after $PYTHONPATH, as the column script
 import fluidise.yade as fy  # noqa: E402
 
 

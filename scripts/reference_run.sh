@@ -2,29 +2,58 @@
 # SPDX-License-Identifier: MIT
 # The reference column (issue 12): the paper's 17,607 grains at the converged setting of the convergence
 # study (scripts/fluidisation_column.py --preset reference; its estimate is printed first). Resumable:
-# run it again after an interruption and it continues from the last completed stage (--resume). When the
-# run has finished, its summary, stage and layer tables and figures are copied to DOCS (default
-# docs/reference/) for the README.
+# run it again after an interruption and it continues from the last completed stage, or from its dry
+# state if no stage was completed (--resume). Without a run in OUT it starts from the compact dry state
+# kept in DOCS/dry (checkpoint/dry.json + dry.npz, ~1/4 of YADE's save; --dry-from), if there is one,
+# which skips the deposition (~2 h here). With --keep-dry it only copies OUT's dry state, once the run has
+# one, to DOCS/dry (for the repository; it makes dry.npz first if the run predates it). When the run has
+# finished, its summary, stage and layer tables and figures are copied to DOCS (default docs/reference/).
 #
-# usage: nohup bash scripts/reference_run.sh [OUT] [DOCS] > reference.log 2>&1 &   (default results/reference)
+# usage: nohup bash scripts/reference_run.sh [--keep-dry] [OUT] [DOCS] > reference.log 2>&1 &
+#        (default OUT results/reference)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+keep_dry=0
+if [ "${1:-}" = "--keep-dry" ]; then keep_dry=1; shift; fi
 out="${1:-$root/results/reference}"
 docs="${2:-$root/docs/reference}"
 script="$root/scripts/fluidisation_column.py"
+
+keep_dry_state() {  # OUT's dry state -> DOCS/dry/checkpoint (written to a temporary name, renamed)
+  local ck="$out/checkpoint"
+  [ -f "$ck/dry.json" ] || { echo "[reference] $ck has no dry state yet" >&2; return 1; }
+  [ -f "$ck/dry.npz" ] || yade -n -x "$root/scripts/compact_dry_state.py" "$out"
+  local tmp="$docs/dry.tmp.$$"
+  rm -rf "$tmp"
+  mkdir -p "$tmp/checkpoint" "$docs"
+  cp "$ck/dry.json" "$ck/dry.npz" "$tmp/checkpoint/"
+  rm -rf "$docs/dry"
+  mv "$tmp" "$docs/dry"
+  echo "[reference] dry state kept in $docs/dry" >&2
+}
+
+if [ "$keep_dry" = 1 ]; then
+  keep_dry_state
+  exit $?
+fi
 if [ ! -f "$out/summary.json" ]; then
-  if [ -f "$out/checkpoint/meta.json" ]; then
+  if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/dry.json" ]; then
     yade -j2 -n -x "$script" --resume "$out"
+  elif [ -f "$docs/dry/checkpoint/dry.npz" ]; then
+    rm -rf "$out"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out"
   else
     rm -rf "$out"
     yade -j2 -n -x "$script" --preset reference --yes --out "$out"
   fi
 fi
+[ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true
 tmp="$docs.tmp.$$"
 rm -rf "$tmp"
 mkdir -p "$tmp/figures"
 cp "$out"/summary.txt "$out"/summary.json "$out"/stages.csv "$out"/layers.csv "$tmp"/
 cp "$out"/figures/*.png "$tmp"/figures/
+[ -d "$docs/dry" ] && cp -r "$docs/dry" "$tmp/dry"
 rm -rf "$docs"
 mv "$tmp" "$docs"
 echo "[reference] done: $out; summary, tables and figures in $docs" >&2

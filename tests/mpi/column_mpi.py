@@ -29,23 +29,17 @@ The whole job must stop (mpiexec exits non-zero within 60 s, saying which rank d
 checkpoint intact: meta.json says stage 1, the scene and the fluid state load, the snapshots of the
 hydrostatic state and stage 1 are there and stage 2's is not.
 resume: continues that checkpoint under mpiexec to the end (analysis and report included), exit 0.
-compare: the distributed (killed and resumed) run against the serial one. They cannot agree to
-round-off: yade.mpy's split (at the start of the coupled stages and again at the resume) rebuilds the
-contacts cut by a subdomain boundary and every grain-wall contact, restarting their tangential
-(Mindlin) history, after which the chaotic granular dynamics and the other summation order make the
-grain trajectories diverge. The frictionless round-off test is tests/mpi/exchange_roundoff.py.
-The hydrostatic state and stage 1 (run by the distributed job before the kill, after one split) must
-agree with the serial run: hydrostatic bed height within 0.2 % and porosity within 0.002 (a
-rearrangement of the cut contacts would move the bed top by a fraction of a grain, 0.2 % is 0.05 d_max;
-measured 3e-8), the discharge velocity of every stage within 3 % (Darcy flow through the same packing;
-measured 5e-6 at 0.5 i_cr; 2.7 % at 1.0 i_cr, the onset, which is why the stages stay below it), Z of every layer and stage within 0.15 (one contact in ~7 per 100 grains; measured <= 0.02) and
-sigma'zz / sigma'zz0 of every layer and stage within 0.05 (the quantity whose zero marks the onset;
-measured <= 1.3e-5 at 0.5 i_cr).
-Stage 2 was run after the resume, i.e. after a second split, which restarts the tangential history of
-every grain-wall contact once more (in this 5 d_max column most grains touch a wall) in the middle of
-the stage-to-stage transient (the short stages end before the discharge is steady; the bed is still
-moving, v ~ 3e-4 m/s): its discharge within 10 % (measured 3.9 %), Z within 0.15 (measured <= 0.04) and
-sigma'zz / sigma'zz0 within 0.05 (measured <= 0.009) per layer.
+compare: the distributed (killed and resumed) run against the serial one, from the same dry state. The
+first split (at the start of the coupled stages, and again at the resume) keeps every contact's
+tangential history (fluidise.mpi.split_keeping_contacts: the contacts mpy rebuilds, those a subdomain
+boundary cuts and the grain-wall ones, get their saved shear state back), so the two runs differ only
+by the other summation order of the forces (round-off, 1e-16), which the stages below onset amplify
+little: hydrostatic bed height and porosity within 1e-9 (measured: equal), the discharge of every
+stage within 1e-6 relative (measured 7.8e-14 in stage 1, 1.3e-9 in stage 2, which ran after the
+kill, the resume and a second split), sigma'zz / sigma'zz0 of every layer and stage within 1e-6
+(measured <= 9.2e-10), and Z of every layer and stage within 0.02, i.e. at most one contact of a
+layer's ~100 grains made or lost by round-off (measured: equal). Without the kept history (mpy's own
+split) stage 2's discharge differed by 3.9 % and sigma'/sigma'0 by 0.009.
 """
 import csv
 import json
@@ -227,23 +221,21 @@ def compare(cli, mpi_out, serial_out):
         if not d <= tol:
             failures.append(what)
 
-    check("hydrostatic bed height [m]", mm["bed"]["height"], ms["bed"]["height"], 2e-3, True)
-    check("hydrostatic porosity", mm["bed"]["porosity"], ms["bed"]["porosity"], 2e-3)
+    check("hydrostatic bed height [m]", mm["bed"]["height"], ms["bed"]["height"], 1e-9, True)
+    check("hydrostatic porosity", mm["bed"]["porosity"], ms["bed"]["porosity"], 1e-9)
     rows_m = {r["stage"]: r for r in mm["rows"]}
-    resumed = {"stage2", "02_stage2.h5"}  # run after the resume (a second split): see the module doc
     for r in ms["rows"]:
         if r["stage"] != "hydrostatic":
-            check("%s discharge q [m/s]" % r["stage"], rows_m[r["stage"]]["q"], r["q"],
-                  0.10 if r["stage"] in resumed else 0.03, True)
+            check("%s discharge q [m/s]" % r["stage"], rows_m[r["stage"]]["q"], r["q"], 1e-6, True)
     for (snap, layer), row in sorted(ls.items()):
         other = lm.get((snap, layer))
         if other is None:
             failures.append("no layer %d of %s in the distributed run" % (layer, snap))
             continue
-        check("%s layer %d Z" % (snap, layer), float(other["Z"]), float(row["Z"]), 0.15)
+        check("%s layer %d Z" % (snap, layer), float(other["Z"]), float(row["Z"]), 0.02)
         s0m, s0s = float(lm[("00_hydrostatic.h5", layer)]["sigma_zz"]), float(ls[("00_hydrostatic.h5", layer)]["sigma_zz"])
         check("%s layer %d sigma'zz/sigma'zz0" % (snap, layer), float(other["sigma_zz"]) / s0m,
-              float(row["sigma_zz"]) / s0s, 0.05)
+              float(row["sigma_zz"]) / s0s, 1e-6)
     if len(mm["rows"]) != len(ms["rows"]):
         failures.append("%d stages distributed, %d serial" % (len(mm["rows"]), len(ms["rows"])))
     if failures:

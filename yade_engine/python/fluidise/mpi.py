@@ -32,9 +32,10 @@ A scene saved after a merge holds mpy's subdomain bodies: ``fluidise.yade.strip_
 loading it.
 
 mpy's first split rebuilds every contact a subdomain boundary cuts and every grain-wall contact (the
-workers import those bodies afresh), so their tangential (Mindlin) history restarts from zero once:
-frictionless grains give the serial run to round-off (tests/mpi), frictional ones the same state only
-statistically.
+workers import those bodies afresh), which would restart their tangential (Mindlin) history from zero:
+:func:`split_keeping_contacts` does the first split itself and gives those contacts back their saved
+memory on the workers, so that a distributed run, and a distributed run resumed from a checkpoint,
+follows the serial one to round-off (tests/mpi).
 """
 import builtins
 import os
@@ -172,6 +173,70 @@ def bisect(pos, parts):
     return split(np.arange(len(pos)), parts)
 
 
+# ---- the first split, keeping the contacts' memory ---------------------------------------------
+def contact_table(O):
+    """The real contacts of the master's whole scene with their memory (fluidise.yade.save_state's
+    contact arrays: ids, elastic shear force, friction, stiffnesses, normal force)."""
+    rows = [(it.id1, it.id2, it.phys) for it in O.interactions if it.isReal]
+    return dict(ids=np.array([(a, b) for a, b, _ in rows], dtype=np.int64).reshape(-1, 2),
+                shear=np.array([tuple(p.shearElastic) for _, _, p in rows]).reshape(-1, 3),
+                friction=np.array([p.tangensOfFrictionAngle for _, _, p in rows]),
+                stiffness=np.array([(p.kn, p.ks) for _, _, p in rows]).reshape(-1, 2),
+                normal=np.array([tuple(p.normalForce) for _, _, p in rows]).reshape(-1, 3))
+
+
+def split_keeping_contacts(O):
+    """mpy's first split of the master's whole scene (``mpy.splitScene`` on every rank), then the
+    contacts it drops given back on the workers with their memory. mpy's split keeps the contacts
+    between two grains of one worker but rebuilds those a subdomain boundary cuts and every grain-wall
+    contact (the worker imports those bodies afresh), whose tangential (Mindlin) history would restart
+    from zero: each worker creates every contact of the table that has a grain it owns and that it
+    does not hold, with YADE's functors, and sets the saved elastic shear force, friction,
+    stiffnesses and normal force (fluidise.yade.restore_contacts' recipe). Returns the contacts
+    (kept by mpy, restored, not restorable: a body missing on the worker) summed over the workers."""
+    table = contact_table(O)
+    mpy.sendCommand("slaves", "splitScene()", wait=False)  # mpy's command loop runs in mpy's namespace
+    mpy.splitScene()
+    mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].restore_cut_contacts()", wait=False)
+    comm.bcast(table, root=0)
+    counts = comm.gather(None, root=0)[1:]
+    kept, restored, missing = (int(sum(c[k] for c in counts)) for k in range(3))
+    print("[mpi] split: %d contacts kept by yade.mpy, %d cut or wall contacts restored with their shear "
+          "history, %d not restorable" % (kept, restored, missing), file=sys.stderr, flush=True)
+    return dict(kept=kept, restored=restored, missing=missing)
+
+
+def restore_cut_contacts():
+    """On a worker, right after the first split: split_keeping_contacts' other half."""
+    from yade import O, utils
+    table = comm.bcast(None, root=0)
+    kept = restored = missing = 0
+    for (a, b), e, mu, k, fn in zip(table["ids"].tolist(), table["shear"].tolist(), table["friction"].tolist(),
+                                    table["stiffness"].tolist(), table["normal"].tolist()):
+        ba, bb = O.bodies[a], O.bodies[b]
+        if ba is None or bb is None:
+            if (ba is not None and ba.subdomain == rank) or (bb is not None and bb.subdomain == rank):
+                missing += 1
+            continue
+        if ba.subdomain != rank and bb.subdomain != rank:
+            continue          # another worker's contact (between two of its grains mirrored here)
+        it = O.interactions[a, b] if O.interactions.has(a, b) else None
+        if it is not None and it.isReal:
+            kept += 1
+            continue
+        try:
+            it = utils.createInteraction(a, b)
+        except RuntimeError:
+            missing += 1
+            continue
+        ph = it.phys
+        ph.shearElastic = ph.shearForce = tuple(e)
+        ph.tangensOfFrictionAngle = mu
+        ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)
+        restored += 1
+    comm.gather((kept, restored, missing), root=0)
+
+
 # ---- cost model of a distributed run ------------------------------------------------------------
 # Per LBM step: n_sub DEM steps on W = cores - 1 workers, the exchange, one lattice step on the master
 # (the workers sleep meanwhile, so the master's OpenMP threads may use every core of its node):
@@ -243,6 +308,8 @@ class MpiDry:
         self.O.dt = dt
         if getattr(self.O, "splittedOnce", False):  # the workers got O.dt with the scene at the first split
             mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].set_dt(%r)" % dt, wait=True)
+        else:
+            split_keeping_contacts(self.O)  # a cloud has none; a --packing bed may
         mpy.mpirun(steps)
 
     def balance(self):
@@ -323,6 +390,8 @@ class MpiPsmEngine(PsmEngine):
     def advance(self, lbm_steps=1):
         if self.n_sub is None:
             raise RuntimeError("MpiPsmEngine.advance: attach() first")
+        if not getattr(self.O, "splittedOnce", False):
+            self.split_counts = split_keeping_contacts(self.O)
         mpy.mpirun(lbm_steps * self.n_sub)
 
     def merge(self):

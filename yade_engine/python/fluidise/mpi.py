@@ -46,7 +46,7 @@ import numpy as np
 
 from yade import mpy
 
-from .yade import PsmEngine, force_balance, set_friction, stable_dem_step, unbalanced_of
+from .yade import PsmEngine, counted_contacts, force_balance, set_friction, stable_dem_step, unbalanced_of
 
 MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
 comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split once, the same ranks)
@@ -570,12 +570,7 @@ def local_overlaps():
     owned = set(_worker.own())
     grains = set(_worker.ids)
     ov = []
-    for it in O.interactions:
-        if not it.isReal:
-            continue
-        pair = [x for x in (it.id1, it.id2) if x in grains]
-        if not pair or min(pair) not in owned:
-            continue
+    for it, pair in counted_contacts(O, grains, owned):
         d = sum(O.bodies[x].shape.radius for x in pair)
         if len(pair) == 1:
             d *= 2.0

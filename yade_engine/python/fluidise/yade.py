@@ -277,6 +277,18 @@ def set_friction(O, ids, mu, mu_wall):
             it.phys.tangensOfFrictionAngle = mu if (it.id1 in grains and it.id2 in grains) else mu_wall
 
 
+def counted_contacts(O, grains, owned):
+    """(interaction, its grains among ``grains``) of every real contact of the scene with a grain that the
+    part ``owned`` (a set of grain ids) counts: the owner of the contact's lower grain id counts it (a
+    contact cut by a boundary between parts lives in both; a grain-wall contact has one grain)."""
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        pair = [x for x in (it.id1, it.id2) if x in grains]
+        if pair and min(pair) in owned:
+            yield it, pair
+
+
 def force_balance(O, ids, owned=None):
     """The sums behind YADE's ``utils.unbalancedForce`` over a part of the scene, so that the parts of a
     distributed scene add up to the whole one: (sum over the dynamic bodies of ``owned`` of |F + m g|,
@@ -295,12 +307,7 @@ def force_balance(O, ids, owned=None):
         f_sum += ((f[0] + m * gx) ** 2 + (f[1] + m * gy) ** 2 + (f[2] + m * gz) ** 2) ** 0.5
         n_f += 1
     c_sum, n_c, n_gg = 0.0, 0, 0
-    for it in O.interactions:
-        if not it.isReal:
-            continue
-        pair = [x for x in (it.id1, it.id2) if x in grains]
-        if not pair or min(pair) not in owned:
-            continue
+    for it, pair in counted_contacts(O, grains, owned):
         c_sum += (it.phys.normalForce + it.phys.shearForce).norm()
         n_c += 1
         n_gg += len(pair) == 2

@@ -148,6 +148,12 @@ def design_speed(dx, dt_lbm):
     return _fluidise.mach_limit() / math.sqrt(3.0) * dx / dt_lbm
 
 
+# The deposition's DEM [s per grain-step]: measured in the reference preset's deposition (17,607 grains,
+# ~48k contacts, E = 30 MPa, yade -j2 on the 2-core VM): 2000 steps in 60-65 s, 0.57e6 grain-steps/s,
+# half the settled bed's rate (the collider re-sorts a falling cloud often).
+C_DRY = 1 / 0.6e6
+
+
 def estimate(p, geo):
     """Memory and run-time estimate printed before starting (rates measured on the 2-core VM). The wet
     DEM step is the stiffness rule's design impact on the smallest grain, shortened by the settled
@@ -177,7 +183,7 @@ def estimate(p, geo):
     lbm_steps = (len(p["stages"]) + 1) * p["stage_max_time"] / dt_lbm
     t_lbm = lbm_steps * cells / 9e6                      # ~9 MLUPS for a packed bed, 2 threads
     t_dem = lbm_steps * n_sub * p["n_grains"] / 1.2e6    # ~1.2e6 grain-steps/s (YADE, 1 thread)
-    t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dry * p["n_grains"] / 1.2e6  # dry equilibria end at ~1/4 of the cap
+    t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dry * p["n_grains"] * C_DRY  # dry equilibria end at ~1/4 of the cap
     return dict(memory_GB=mem / 1e9, lattice="%dx%dx%d" % (geo.n_lat, geo.n_lat, cells // geo.n_lat ** 2),
                 dt_lbm=dt_lbm, n_sub=n_sub, n_sub_pwave=n_pwave, lbm_steps_max=int(lbm_steps),
                 hours_max=(t_lbm + t_dem + t_dry) / 3600)

@@ -46,6 +46,7 @@ import numpy as np
 
 from yade import mpy
 
+from .column import C_DRY
 from .yade import PsmEngine, counted_contacts, force_balance, set_friction, stable_dem_step, unbalanced_of
 
 MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
@@ -257,16 +258,16 @@ NODE_CORES = 16              # cores of the master's node the lattice can use
 def projection(n_grains, cells, n_sub, lbm_steps, serial_hours, cores, overhead=O_MPY_DEDICATED):
     """Wall-time estimate [h] of a run with the DEM on ``cores`` - 1 workers (from the serial estimate's
     numbers: fluidise.column.estimate's n_sub, lbm_steps_max, hours_max). The dry stages (deposition,
-    friction) are DEM only, on the same workers: their share of the serial estimate is DEM steps of
-    C_DEM N each, which become C_DEM N / W + overhead (the checks between them, one collective per
-    dry_check_steps DEM steps, are left out)."""
+    friction) are DEM only, on the same workers: their share of the serial estimate is DEM steps of C_DRY N
+    each (fluidise.column.C_DRY), which become C_DRY N / W + overhead (the checks between them, one
+    collective per dry_check_steps DEM steps, are left out)."""
     w = max(1, cores - 1)
     t_dem = n_sub * (C_DEM * n_grains / w + overhead)
     t_ex = C_EX_WORKER * n_grains / w + C_EX_MASTER * n_grains
     t_fluid = cells / (R_CELL * min(cores, NODE_CORES))
     serial_wet = lbm_steps * (cells / (2 * R_CELL) + n_sub * n_grains * C_DEM)
-    dry_steps = max(0.0, serial_hours * 3600 - serial_wet) / (C_DEM * n_grains)
-    dry = dry_steps * (C_DEM * n_grains / w + overhead)
+    dry_steps = max(0.0, serial_hours * 3600 - serial_wet) / (C_DRY * n_grains)
+    dry = dry_steps * (C_DRY * n_grains / w + overhead)
     wet = lbm_steps * (t_dem + t_ex + t_fluid)
     return dict(cores=cores, workers=w, hours=(wet + dry) / 3600, wet_hours=wet / 3600, dry_hours=dry / 3600,
                 per_lbm_step=dict(dem=t_dem, exchange=t_ex, fluid=t_fluid))

@@ -41,3 +41,6 @@ set_tests_properties(mpi_column_serial PROPERTIES FIXTURES_SETUP mpi_serial)
 set_tests_properties(mpi_column_compare PROPERTIES FIXTURES_REQUIRED "mpi_resumed;mpi_serial")
 set_tests_properties(mpi_exchange_roundoff mpi_column_deposition mpi_column_kill mpi_column_resume mpi_column_serial mpi_column_compare
                      PROPERTIES LABELS "mpi;yade" TIMEOUT 900 ENVIRONMENT "${env}" RUN_SERIAL TRUE)
+# The distributed deposition runs ~26,000 DEM steps on 3 oversubscribed ranks (737 s measured with a
+# two-threaded job beside it): a longer hang guard than the others.
+set_tests_properties(mpi_column_deposition PROPERTIES TIMEOUT 1800)

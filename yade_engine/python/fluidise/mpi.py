@@ -47,7 +47,8 @@ import numpy as np
 from yade import mpy
 
 from .column import C_DRY
-from .yade import PsmEngine, counted_contacts, force_balance, set_friction, stable_dem_step, unbalanced_of
+from .yade import (PsmEngine, contact_memory, counted_contacts, force_balance, remembered_contacts, set_friction,
+                   stable_dem_step, unbalanced_of)
 
 MPI = mpy.MPI                # mpi4py.MPI, imported by mpy
 comm = mpy.comm              # mpy's intracommunicator (MPI_COMM_WORLD split once, the same ranks)
@@ -175,17 +176,6 @@ def bisect(pos, parts):
 
 
 # ---- the first split, keeping the contacts' memory ---------------------------------------------
-def contact_table(O):
-    """The real contacts of the master's whole scene with their memory (fluidise.yade.save_state's
-    contact arrays: ids, elastic shear force, friction, stiffnesses, normal force)."""
-    rows = [(it.id1, it.id2, it.phys) for it in O.interactions if it.isReal]
-    return dict(ids=np.array([(a, b) for a, b, _ in rows], dtype=np.int64).reshape(-1, 2),
-                shear=np.array([tuple(p.shearElastic) for _, _, p in rows]).reshape(-1, 3),
-                friction=np.array([p.tangensOfFrictionAngle for _, _, p in rows]),
-                stiffness=np.array([(p.kn, p.ks) for _, _, p in rows]).reshape(-1, 2),
-                normal=np.array([tuple(p.normalForce) for _, _, p in rows]).reshape(-1, 3))
-
-
 def split_keeping_contacts(O):
     """mpy's first split of the master's whole scene (``mpy.splitScene`` on every rank), then the
     contacts it drops given back on the workers with their memory. mpy's split keeps the contacts
@@ -193,9 +183,9 @@ def split_keeping_contacts(O):
     contact (the worker imports those bodies afresh), whose tangential (Mindlin) history would restart
     from zero: each worker creates every contact of the table that has a grain it owns and that it
     does not hold, with YADE's functors, and sets the saved elastic shear force, friction,
-    stiffnesses and normal force (fluidise.yade.restore_contacts' recipe). Returns the contacts
+    stiffnesses and normal force (fluidise.yade.contact_memory / remembered_contacts). Returns the contacts
     (kept by mpy, restored, not restorable: a body missing on the worker) summed over the workers."""
-    table = contact_table(O)
+    table = contact_memory(O)
     mpy.sendCommand("slaves", "splitScene()", wait=False)  # mpy's command loop runs in mpy's namespace
     mpy.splitScene()
     mpy.sendCommand("slaves", "sys.modules['fluidise.mpi'].restore_cut_contacts()", wait=False)
@@ -212,8 +202,7 @@ def restore_cut_contacts():
     from yade import O, utils
     table = comm.bcast(None, root=0)
     kept = restored = missing = 0
-    for (a, b), e, mu, k, fn in zip(table["ids"].tolist(), table["shear"].tolist(), table["friction"].tolist(),
-                                    table["stiffness"].tolist(), table["normal"].tolist()):
+    for a, b, remember in remembered_contacts(table):
         ba, bb = O.bodies[a], O.bodies[b]
         if ba is None or bb is None:
             if (ba is not None and ba.subdomain == rank) or (bb is not None and bb.subdomain == rank):
@@ -221,19 +210,14 @@ def restore_cut_contacts():
             continue
         if ba.subdomain != rank and bb.subdomain != rank:
             continue          # another worker's contact (between two of its grains mirrored here)
-        it = O.interactions[a, b] if O.interactions.has(a, b) else None
-        if it is not None and it.isReal:
+        if O.interactions.has(a, b) and O.interactions[a, b].isReal:
             kept += 1
             continue
         try:
-            it = utils.createInteraction(a, b)
+            remember(utils.createInteraction(a, b))
         except RuntimeError:
             missing += 1
             continue
-        ph = it.phys
-        ph.shearElastic = ph.shearForce = tuple(e)
-        ph.tangensOfFrictionAngle = mu
-        ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)
         restored += 1
     comm.gather((kept, restored, missing), root=0)
 

@@ -334,16 +334,6 @@ def save_state(O, ids, path):
     per contact, a quarter of YADE's O.save, and readable without YADE. :func:`restore_contacts` rebuilds the
     contacts."""
     bodies = [O.bodies[i] for i in ids]
-    pairs, shear, mu, k, fn = [], [], [], [], []
-    for it in O.interactions:
-        if it.isReal:
-            ph = it.phys
-            pairs.append((it.id1, it.id2))
-            e, f = ph.shearElastic, ph.normalForce
-            shear.append((e[0], e[1], e[2]))
-            fn.append((f[0], f[1], f[2]))
-            k.append((ph.kn, ph.ks))
-            mu.append(ph.tangensOfFrictionAngle)
     ori = []
     for b in bodies:  # axis and angle: minieigen's Quaternion indexes (x, y, z, w) but is built from (w, x, y, z)
         axis, angle = b.state.ori.toAxisAngle()
@@ -354,13 +344,43 @@ def save_state(O, ids, path):
                   velocity=np.array([tuple(b.state.vel) for b in bodies]).reshape(-1, 3),
                   angular_velocity=np.array([tuple(b.state.angVel) for b in bodies]).reshape(-1, 3),
                   orientation=np.array(ori).reshape(-1, 4),
-                  contact_ids=np.array(pairs, dtype=np.int32).reshape(-1, 2),
-                  shear_elastic=np.array(shear).reshape(-1, 3), friction=np.array(mu),
-                  stiffness=np.array(k).reshape(-1, 2), normal_force=np.array(fn).reshape(-1, 3),
                   time=np.float64(O.time), iter=np.int64(O.iter), dt=np.float64(O.dt))
+    arrays.update(contact_memory(O))
     tmp = path + ".tmp.npz"
     np.savez_compressed(tmp, **arrays)
     os.replace(tmp, path)
+
+
+def contact_memory(O):
+    """The real contacts of the scene ``O`` with what the Hertz-Mindlin law remembers of them (arrays:
+    contact_ids, shear_elastic, friction, stiffness (kn, ks), normal_force; see :func:`save_state`)."""
+    pairs, shear, mu, k, fn = [], [], [], [], []
+    for it in O.interactions:
+        if it.isReal:
+            ph = it.phys
+            pairs.append((it.id1, it.id2))
+            e, f = ph.shearElastic, ph.normalForce
+            shear.append((e[0], e[1], e[2]))
+            fn.append((f[0], f[1], f[2]))
+            k.append((ph.kn, ph.ks))
+            mu.append(ph.tangensOfFrictionAngle)
+    return dict(contact_ids=np.array(pairs, dtype=np.int32).reshape(-1, 2),
+                shear_elastic=np.array(shear).reshape(-1, 3), friction=np.array(mu),
+                stiffness=np.array(k).reshape(-1, 2), normal_force=np.array(fn).reshape(-1, 3))
+
+
+def remembered_contacts(memory):
+    """(id1, id2, remember) for every contact of :func:`contact_memory`'s arrays: ``remember(interaction)``
+    gives a freshly created contact its saved memory."""
+    for (a, b), e, mu, k, fn in zip(memory["contact_ids"].tolist(), memory["shear_elastic"].tolist(),
+                                    memory["friction"].tolist(), memory["stiffness"].tolist(),
+                                    memory["normal_force"].tolist()):
+        def remember(it, e=e, mu=mu, k=k, fn=fn):
+            ph = it.phys
+            ph.shearElastic = ph.shearForce = tuple(e)
+            ph.tangensOfFrictionAngle = mu
+            ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)  # the law's last values (the DEM step reads them)
+        yield int(a), int(b), remember
 
 
 def load_state(path):
@@ -410,17 +430,11 @@ def restore_contacts(O, state):
     # interactions
     O._sceneObj.updateAttrs(dict(time=float(state["time"]), iter=int(state["iter"])))
     O.dt = float(state["dt"])
-    for (a, b), e, mu, k, fn in zip(state["contact_ids"].tolist(), state["shear_elastic"].tolist(),
-                                    state["friction"].tolist(), state["stiffness"].tolist(),
-                                    state["normal_force"].tolist()):
+    for a, b, remember in remembered_contacts(state):
         try:
-            it = utils.createInteraction(int(a), int(b))
+            remember(utils.createInteraction(a, b))
         except RuntimeError as err:
             raise ValueError("contact %d-%d of the saved state: %s" % (a, b, err))
-        ph = it.phys
-        ph.shearElastic = ph.shearForce = tuple(e)
-        ph.tangensOfFrictionAngle = mu
-        ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)  # the law's last values (the DEM step reads them)
 
 
 def contact_state(O, ids):

@@ -237,16 +237,11 @@ def reanalyse(out, name):
     if meta["completed"] < len(meta["params"]["stages"]):
         return
     exe = os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
-    plan = meta["bed"]["plan"]
-    base = [exe, "analyse"] + meta["snapshots"] + ["--reference", meta["snapshots"][0], "--layers", str(plan["layers"]),
-                                                  "--exclude-bottom", repr(plan["boundary"])]
-    for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
-        r = subprocess.run(base + extra + [os.path.join(d, target)], capture_output=True, text=True)
-        if r.returncode != 0:
-            raise SystemExit("%s: fluidise analyse failed: %s" % (name, r.stderr.strip()))
     from fluidise import column_report
-    with open(os.path.join(d, "series.json")) as f:
-        series = json.load(f)
+    try:
+        series = column_report.analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], d)
+    except column_report.ReportError as e:
+        raise SystemExit("%s: %s" % (name, e))
     sys.stderr.flush()
     column_report.write(d, series, meta, meta.get("paper") or {}, cli=exe)
 

@@ -50,7 +50,6 @@ import inspect
 import math
 import os
 import shutil
-import subprocess
 import sys
 import time
 
@@ -532,18 +531,11 @@ def fluidise_cli():
 
 def analyse(st):
     """`fluidise analyse` of the series in the layers of the plan (reference: hydrostatic)."""
-    plan = st.bed.plan
-    base = [fluidise_cli(), "analyse"] + st.snapshots + ["--reference", st.snapshots[0], "--layers",
-                                                         str(plan.layers), "--exclude-bottom", repr(plan.boundary)]
-    for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
-        r = subprocess.run(base + extra + [os.path.join(st.out, target)], capture_output=True, text=True)
-        if r.returncode != 0:
-            raise ColumnError("fluidise analyse failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
-        if r.stderr.strip():
-            print(r.stderr.strip(), file=sys.stderr)
-    import json
-    with open(os.path.join(st.out, "series.json")) as f:
-        return json.load(f)
+    from fluidise import column_report
+    try:
+        return column_report.analyse_series(fluidise_cli(), st.snapshots, st.bed.plan, st.out)
+    except column_report.ReportError as e:
+        raise ColumnError(str(e))
 
 
 # ---- the run ------------------------------------------------------------------------------------

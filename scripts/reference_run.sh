@@ -9,12 +9,18 @@
 # one, to DOCS/dry (for the repository; it makes dry.npz first if the run predates it). When the run has
 # finished, its summary, stage and layer tables and figures are copied to DOCS (default docs/reference/).
 #
-# usage: nohup bash scripts/reference_run.sh [--keep-dry] [OUT] [DOCS] > reference.log 2>&1 &
+# With --partial it only reports the stages OUT has completed so far, while the run goes on (it reads the
+# run, never writes to it): the report (fluidise.column_report --partial, marked partial, no onset values
+# before a stage has lifted the bed off) goes to DOCS/partial, for the repository.
+#
+# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [OUT] [DOCS] > reference.log 2>&1 &
 #        (default OUT results/reference)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_dry=0
+partial=0
 if [ "${1:-}" = "--keep-dry" ]; then keep_dry=1; shift; fi
+if [ "${1:-}" = "--partial" ]; then partial=1; shift; fi
 out="${1:-$root/results/reference}"
 docs="${2:-$root/docs/reference}"
 script="$root/scripts/fluidisation_column.py"
@@ -32,9 +38,29 @@ keep_dry_state() {  # OUT's dry state -> DOCS/dry/checkpoint (written to a tempo
   echo "[reference] dry state kept in $docs/dry" >&2
 }
 
+keep_report() {  # $1 a report directory (summary, tables, figures) -> $2, written to a temporary name, renamed
+  local tmp="$2.tmp.$$"
+  rm -rf "$tmp"
+  mkdir -p "$tmp/figures"
+  cp "$1"/summary.txt "$1"/summary.json "$1"/stages.csv "$1"/layers.csv "$tmp"/
+  cp "$1"/figures/*.png "$tmp"/figures/
+  rm -rf "$2"
+  mv "$tmp" "$2"
+}
+
 if [ "$keep_dry" = 1 ]; then
   keep_dry_state
   exit $?
+fi
+if [ "$partial" = 1 ]; then
+  report="$(mktemp -d)"
+  PYTHONPATH="$root/build/python${PYTHONPATH:+:$PYTHONPATH}" FLUIDISE_CLI="${FLUIDISE_CLI:-$root/build/bin/fluidise}" \
+    /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
+  mkdir -p "$docs"
+  keep_report "$report" "$docs/partial"
+  rm -rf "$report"
+  echo "[reference] partial report of $out in $docs/partial" >&2
+  exit 0
 fi
 if [ ! -f "$out/summary.json" ]; then
   if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/dry.json" ]; then
@@ -49,10 +75,7 @@ if [ ! -f "$out/summary.json" ]; then
 fi
 [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true
 tmp="$docs.tmp.$$"
-rm -rf "$tmp"
-mkdir -p "$tmp/figures"
-cp "$out"/summary.txt "$out"/summary.json "$out"/stages.csv "$out"/layers.csv "$tmp"/
-cp "$out"/figures/*.png "$tmp"/figures/
+keep_report "$out" "$tmp"
 [ -d "$docs/dry" ] && cp -r "$docs/dry" "$tmp/dry"
 rm -rf "$docs"
 mv "$tmp" "$docs"

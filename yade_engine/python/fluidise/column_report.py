@@ -4,11 +4,35 @@
 Input: the ``fluidise analyse --critical`` JSON of the series (hydrostatic snapshot first) and the run's
 metadata (stage rows with i_o and discharge velocity, Terzaghi's i_cr, porosity). Usable on its own:
 ``/usr/bin/python3 -m fluidise.column_report RUN_DIR [--force-chains]`` redraws the figures (or only the
-force chains) from RUN_DIR/series.json and RUN_DIR/checkpoint/meta.json.
+force chains) from RUN_DIR/series.json and RUN_DIR/checkpoint/meta.json; ``RUN_DIR --partial [OUT]``
+reports a run still going from its completed stages (into RUN_DIR/partial).
 """
 import json
 import os
 import sys
+
+
+class ReportError(Exception):
+    """A report that cannot be made (the analysis failed, no completed stage)."""
+
+
+def analyse_series(cli, snapshots, plan, out):
+    """``fluidise analyse`` of a run's snapshots (the first, hydrostatic, is the reference) in the layers of
+    ``plan`` (a LayerPlan or its dict): out/series.json (with --critical) and out/layers.csv. Returns the
+    series. Raises ReportError with the CLI's message if it fails."""
+    import subprocess
+    layers, boundary = (plan["layers"], plan["boundary"]) if isinstance(plan, dict) else (plan.layers, plan.boundary)
+    base = [cli, "analyse"] + list(snapshots) + ["--reference", snapshots[0], "--layers", str(layers),
+                                                "--exclude-bottom", repr(boundary)]
+    os.makedirs(out, exist_ok=True)
+    for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
+        r = subprocess.run(base + extra + [os.path.join(out, target)], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise ReportError("fluidise analyse failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
+        if r.stderr.strip():
+            sys.stderr.write(r.stderr.strip() + "\n")
+    with open(os.path.join(out, "series.json")) as f:
+        return json.load(f)
 
 
 def _layer_series(series, key):
@@ -42,12 +66,25 @@ def onset(series, meta):
     against i_hyd before failure, ``stage`` the onset state (the last stage before the bed lifts off the
     floor: the bottom layer's sigma'/sigma'0 still >= 0.05); also
     the crossing of sigma'/sigma'0 = 0.05 (None if a bed pressed against the top sieve never gets
-    there) and the i_hyd where the bed's R falls below 1."""
+    there) and the i_hyd where the bed's R falls below 1.
+    A report of a run still going (meta["partial"]) has no onset until a completed stage has lifted off
+    (while none has, the last stage is only the highest gradient so far): then ``stage`` and ``i_cr`` are
+    None, and ``i_cr_so_far`` is the zero of the trend line through the stages so far (an extrapolation)."""
     bed = series.get("critical", {}).get("bed", {})
     trend = bed.get("trend") or {}
     c = bed.get("sigma_ratio")
-    return dict(i_cr=trend.get("i_cr"), stage=trend.get("stage"), i_cr_sigma5=c["i_hyd"] if c else None,
-                R_crossing=(bed.get("R") or {}).get("i_hyd"))
+    out = dict(i_cr=trend.get("i_cr"), stage=trend.get("stage"), i_cr_sigma5=c["i_hyd"] if c else None,
+               R_crossing=(bed.get("R") or {}).get("i_hyd"), i_cr_so_far=None)
+    if meta.get("partial") and not lifted_off(series):
+        out.update(i_cr=None, stage=None, i_cr_so_far=trend.get("i_cr"))
+    return out
+
+
+def lifted_off(series):
+    """Whether a stage of the series has lifted the bed off the floor (the bottom layer's sigma'/sigma'0
+    below 0.05, analysis/CriticalOnset.hpp's failure test)."""
+    bottom = sigma_ratio(series)[-1]
+    return any(v is not None and v < 0.05 for v in bottom[1:])
 
 
 def flow_curve(meta):
@@ -108,13 +145,25 @@ def summary(series, meta, paper):
         i_cr_ratio=(on["i_cr"] / meta["i_cr_terzaghi"]) if on["i_cr"] else None,
         stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], steady=r["steady"],
                      time_s=r["stage_time"], bed_top_m=r["bed_top"], n_sub=r.get("n_sub"),
-                     wall_s=r["wall"]) for r in meta["rows"]],
+                     wall_s=r["wall"], **_bed_state(series, k)) for k, r in enumerate(meta["rows"])],
+        partial=meta.get("partial"), i_cr_so_far=on["i_cr_so_far"],
         bed=bed, layers=layers, paper=paper, layer_plan=plan, layer_note=_plan_note(plan),
         flow=flow_curve(meta), dry=meta.get("dry"), timing=timing,
         overlap_max_d=max(r.get("overlap_max_d", 0.0) for r in rows),
         n_sub=[r.get("n_sub") for r in rows], dt_dem=[r.get("dt_dem") for r in rows],
         snapshot_MB=sum(os.path.getsize(s) for s in meta["snapshots"] if os.path.exists(s)) / 1e6,
         fields=bool(meta["params"].get("fields")))
+
+
+def _bed_state(series, k):
+    """The bed's micromechanics in snapshot k (the stage table's columns)."""
+    snaps = series["snapshots"]
+    if k >= len(snaps):
+        return {}
+    out = {key: snaps[k]["bed"].get(key) for key in ("R", "Ms", "Z", "Sc", "B_R")}
+    sz, sz0 = (_bed_series(series, "sigma_zz")[i] for i in (k, 0))
+    out["sigma_ratio"] = sz / sz0 if (sz is not None and sz0) else None
+    return out
 
 
 def _plan_note(plan):
@@ -132,6 +181,16 @@ def summary_text(sm):
         "fluidisation column (%s preset): %d grains, porosity %.4f, Gs %.2f, bed %.2f mm"
         % (sm["preset"], sm["n_grains"], sm["porosity"], sm["Gs"], sm["bed_height_m"] * 1e3),
         "",
+    ]
+    part = sm.get("partial")
+    if part:
+        lines += ["PARTIAL REPORT of a run still going: %d of %d stages completed. The onset values appear once a "
+                  "completed stage has lifted the bed off the floor%s." % (
+                      part["completed"], part["stages"],
+                      "" if sm["i_cr_so_far"] is None else
+                      "; the trend line through the stages so far reaches sigma'/sigma'0 = 0 at i_o = %.3f "
+                      "(an extrapolation, not a result)" % sm["i_cr_so_far"]), ""]
+    lines += [
         "%-38s %10s   %s" % ("", "this run", "seed paper"),
         "%-38s %10s   %.3f (experiment %.3f)" % ("critical gradient i_cr (sigma'/sigma'0 -> 0)",
                                                _fmt(sm["i_cr_measured"]), p["i_cr"], p["i_cr_experiment"]),
@@ -144,8 +203,9 @@ def summary_text(sm):
         "%-38s %10s   %d" % ("Z50 at onset (bed)", _fmt(sm["bed"]["Z50_onset"], "%.1f"), p["Z50_onset"]),
         "%-38s %10s   %.3g" % ("void-ratio homogeneity S2 at rest", _fmt(sm["bed"]["S2_rest"], "%.3g"), p["S2"]),
         "%-38s %10s" % ("  the same without the top layer", _fmt(sm["bed"]["S2_rest_below_top"], "%.3g")),
-        "(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
-        "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])),
+        ("(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
+         "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])) if sm["onset_stage"]
+         else "(onset state: not reached: no stage has lifted the bed off the floor)"),
         "",
         "layers: " + sm["layer_note"],
     ]
@@ -175,10 +235,12 @@ def summary_text(sm):
               "(bottom) at onset; sliding <= %.0f %% for i_hyd <= 1" % (p["Z_rest_top"], p["Z_rest_bottom"],
                                                                       p["Z_onset"], p["B_R_onset_top"],
                                                                       p["B_R_onset_bottom"], 100 * p["sliding_below_i1"]),
-              "", "stage          i_o     q [mm/s]  steady  time [s]"]
+              "", "stage          i_o     q [mm/s]  steady  time [s]  sigma'/sigma'0  R bed  Ms bed  Z bed  "
+              "sliding bed"]
     for r in sm["stages"]:
-        lines.append("  %-12s %6.3f  %9.4f  %6s  %8.3f" % (r["stage"], r["i_o"], 1e3 * r["q_m_per_s"],
-                                                            "yes" if r["steady"] else "no", r["time_s"]))
+        lines.append("  %-12s %6.3f  %9.4f  %6s  %8.3f  %14s  %5s  %6s  %5s  %11s" % (
+            r["stage"], r["i_o"], 1e3 * r["q_m_per_s"], "yes" if r["steady"] else "no", r["time_s"],
+            _fmt(r.get("sigma_ratio")), _fmt(r.get("R")), _fmt(r.get("Ms")), _fmt(r.get("Z")), _fmt(r.get("Sc"))))
     return "\n".join(lines) + "\n"
 
 
@@ -350,47 +412,97 @@ def force_chains(out, series, meta, cli=None):
     return pngs + [both]
 
 
-def force_chains_apart(out, cli=None):
+def force_chains_apart(out, cli=None, meta_path=None):
     """force_chains() in a separate /usr/bin/python3 process (VTK's readers stay out of the caller's
-    process, e.g. YADE's, which links its own VTK), from out/series.json and out/checkpoint/meta.json.
-    Returns None, or the reason the pictures could not be drawn (a warning: the run's results stand)."""
+    process, e.g. YADE's, which links its own VTK), from out/series.json and the run's metadata
+    (``meta_path``, default out/checkpoint/meta.json). Returns None, or the reason the pictures could not be
+    drawn (a warning: the run's results stand)."""
     import subprocess
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([os.path.dirname(os.path.dirname(os.path.abspath(__file__)))] +
                                         ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
     if cli:
         env["FLUIDISE_CLI"] = cli
-    r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.column_report", out, "--force-chains"], env=env,
-                       capture_output=True, text=True)
+    r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.column_report", out, "--force-chains"] +
+                       (["--meta", meta_path] if meta_path else []), env=env, capture_output=True, text=True)
     return None if r.returncode == 0 else (r.stderr.strip().splitlines() or ["exit %d" % r.returncode])[-1]
 
 
-def write(out, series, meta, paper, cli=None):
+def _replace_text(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def write(out, series, meta, paper, cli=None, meta_path=None):
     """Figures into out/figures (and the ParaView files in out/vtk, the force chains drawn in a process of
     their own), summary.json and summary.txt into out (atomically)."""
     figures(series, meta, os.path.join(out, "figures"))
-    failed = force_chains_apart(out, cli=cli)
+    failed = force_chains_apart(out, cli=cli, meta_path=meta_path)
     if failed:
         sys.stderr.write("[column] warning: the force-chain pictures were not drawn: %s\n" % failed)
     sm = summary(series, meta, paper)
-    with open(os.path.join(out, "summary.json.tmp"), "w") as f:
-        json.dump(sm, f, indent=1)
-    os.replace(os.path.join(out, "summary.json.tmp"), os.path.join(out, "summary.json"))
+    _replace_text(os.path.join(out, "summary.json"), json.dumps(sm, indent=1))
     text = summary_text(sm)
-    with open(os.path.join(out, "summary.txt.tmp"), "w") as f:
-        f.write(text)
-    os.replace(os.path.join(out, "summary.txt.tmp"), os.path.join(out, "summary.txt"))
+    _replace_text(os.path.join(out, "summary.txt"), text)
     sys.stderr.write(text)
     return sm
 
 
-if __name__ == "__main__":
-    run_dir = sys.argv[1]
+def write_partial(run_dir, cli=None, out=None):
+    """The report of a run still going, from its completed stages (checkpoint/meta.json, the snapshots so
+    far) into out (default run_dir/partial): the same summary, tables and figures as a finished run's,
+    marked partial while stages remain (meta["partial"]: completed and planned stages), with no onset
+    values until a stage has lifted off. The run is only read. Returns the summary."""
+    path = os.path.join(run_dir, "checkpoint", "meta.json")
+    try:
+        with open(path) as f:
+            meta = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ReportError("%s: no readable checkpoint metadata (%s)" % (path, e))
+    missing = [s for s in meta.get("snapshots", []) if not os.path.exists(s)]
+    if not meta.get("snapshots") or missing:
+        raise ReportError("%s: %s" % (path, "no snapshot yet" if not missing else "snapshot missing: " + missing[0]))
+    out = out or os.path.join(run_dir, "partial")
+    if meta["completed"] < len(meta["params"]["stages"]):
+        meta["partial"] = dict(completed=meta["completed"], stages=len(meta["params"]["stages"]))
+    import shutil
+    exe = cli or os.environ.get("FLUIDISE_CLI") or shutil.which("fluidise")
+    if not exe:
+        raise ReportError("the analysis CLI 'fluidise' was not found (set FLUIDISE_CLI or put it on PATH)")
+    series = analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], out)
+    with open(os.path.join(run_dir, "stages.csv")) as f:
+        _replace_text(os.path.join(out, "stages.csv"), f.read())
+    _replace_text(os.path.join(out, "meta.json"), json.dumps(meta, indent=1))
+    return write(out, series, meta, meta.get("paper") or {}, cli=exe, meta_path=os.path.join(out, "meta.json"))
+
+
+def main(argv):
+    """RUN_DIR [--force-chains] [--meta PATH] | RUN_DIR --partial [OUT]"""
+    if not argv or argv[0].startswith("-"):
+        sys.stderr.write("usage: python3 -m fluidise.column_report RUN_DIR [--force-chains] [--meta META] | "
+                         "RUN_DIR --partial [OUT]\n")
+        return 2
+    run_dir, opts = argv[0], argv[1:]
+    if "--partial" in opts:
+        rest = opts[opts.index("--partial") + 1:]
+        try:
+            write_partial(run_dir, out=rest[0] if rest else None)
+        except ReportError as e:
+            sys.stderr.write("[column_report] error: %s\n" % e)
+            return 2
+        return 0
+    meta_path = opts[opts.index("--meta") + 1] if "--meta" in opts else os.path.join(run_dir, "checkpoint", "meta.json")
     with open(os.path.join(run_dir, "series.json")) as f:
         ser = json.load(f)
-    with open(os.path.join(run_dir, "checkpoint", "meta.json")) as f:
+    with open(meta_path) as f:
         met = json.load(f)
-    if "--force-chains" in sys.argv[2:]:
+    if "--force-chains" in opts:
         force_chains(run_dir, ser, met)
     else:
-        write(run_dir, ser, met, met.get("paper") or {})
+        write(run_dir, ser, met, met.get("paper") or {}, meta_path=meta_path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,121 @@
+# SPDX-License-Identifier: MIT
+"""The report of a run still going (``python3 -m fluidise.column_report RUN --partial``), on the unbroken
+test run's own files (real snapshots, real analysis CLI). Reference: that run's finished report.
+
+1. Its first two stages only (0.5 and 0.75 i_cr, before the bed lifts off): the report says partial (2 of
+   4 stages), gives no onset values and no measured i_cr (a stage that has not failed is not an onset
+   state), and its stage table's bed values are the finished run's for the same snapshots, exactly (each
+   snapshot is analysed against the same hydrostatic reference, so the numbers must be identical: 1e-12
+   only allows for a JSON round trip).
+2. All four stages: no longer partial, the onset is the finished report's (same stage, same i_cr to
+   1e-12). The lift-off test on the run's series: its bottom layer keeps 0.064 of sigma'0 (not lifted, no
+   onset while partial); set to 0.04, the onset is the analysis's trend stage.
+3. A run directory without a checkpoint: exit status 2, a message naming meta.json, nothing written.
+
+usage: /usr/bin/python3 tests/column/check_partial_report.py UNBROKEN_DIR WORK_DIR
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+ref_dir, work = sys.argv[1], sys.argv[2]
+with open(os.path.join(ref_dir, "checkpoint", "meta.json")) as f:
+    meta = json.load(f)
+with open(os.path.join(ref_dir, "summary.json")) as f:
+    ref = json.load(f)
+with open(os.path.join(ref_dir, "series.json")) as f:
+    ref_series = json.load(f)
+bad = []
+
+
+def partial_run(name, completed):
+    """A copy of the run's metadata cut after stage `completed`, reported with --partial."""
+    d = os.path.join(work, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(os.path.join(d, "checkpoint"))
+    m = dict(meta, completed=completed, snapshots=meta["snapshots"][:completed + 1], rows=meta["rows"][:completed + 1])
+    with open(os.path.join(d, "checkpoint", "meta.json"), "w") as f:
+        json.dump(m, f)
+    shutil.copy(os.path.join(ref_dir, "stages.csv"), d)
+    r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.column_report", d, "--partial"], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        raise SystemExit("%s: --partial failed (exit %d): %s" % (name, r.returncode, r.stderr.strip()))
+    with open(os.path.join(d, "partial", "summary.json")) as f:
+        return d, json.load(f)
+
+
+# 1. before lift-off
+d, sm = partial_run("early", 2)
+if sm.get("partial") != {"completed": 2, "stages": 4}:
+    bad.append("early: partial = %r, expected 2 of 4 stages" % sm.get("partial"))
+for key in ("onset_stage", "i_cr_measured", "i_cr_ratio"):
+    if sm[key] is not None:
+        bad.append("early: %s = %r before any stage lifted off (expected none)" % (key, sm[key]))
+if sm["bed"]["R_onset"] is not None:
+    bad.append("early: R at onset %r before any stage lifted off" % sm["bed"]["R_onset"])
+if sm["i_cr_so_far"] is None:
+    bad.append("early: no extrapolated i_cr from the two stages' trend")
+if len(sm["stages"]) != 3:
+    bad.append("early: %d stage rows, expected 3 (hydrostatic + 2)" % len(sm["stages"]))
+for k, row in enumerate(sm["stages"]):
+    for key in ("R", "Ms", "Z", "Sc"):
+        want = ref_series["snapshots"][k]["bed"][key]
+        if abs(row[key] - want) > 1e-12:
+            bad.append("early: %s %s = %.15g, the finished run's %.15g" % (row["stage"], key, row[key], want))
+for fig in ("flow_curve.png", "R_vs_gradient_and_stress.png", "force_chains.png"):
+    if not os.path.exists(os.path.join(d, "partial", "figures", fig)):
+        bad.append("early: figures/%s missing" % fig)
+text = open(os.path.join(d, "partial", "summary.txt")).read()
+if "PARTIAL REPORT" not in text or "2 of 4 stages" not in text:
+    bad.append("early: summary.txt does not say it is partial")
+print("early: partial %r, onset %r, i_cr so far %.4f, stage rows %d" % (sm["partial"], sm["onset_stage"],
+                                                                      sm["i_cr_so_far"] or float("nan"),
+                                                                      len(sm["stages"])))
+
+# 2. all stages: a finished run, so no longer partial: the onset is the finished report's
+d, sm = partial_run("all", 4)
+if sm.get("partial") is not None:
+    bad.append("all: still marked partial (%r) with every stage completed" % sm.get("partial"))
+if sm["onset_stage"] != ref["onset_stage"]:
+    bad.append("all: onset %r, the finished report's %r" % (sm["onset_stage"], ref["onset_stage"]))
+if sm["i_cr_measured"] is None or abs(sm["i_cr_measured"] - ref["i_cr_measured"]) > 1e-12:
+    bad.append("all: i_cr %r, the finished report's %r" % (sm["i_cr_measured"], ref["i_cr_measured"]))
+print("all: onset %s (finished report %s), i_cr %.6f (%.6f)" % (sm["onset_stage"], ref["onset_stage"],
+                                                               sm["i_cr_measured"] or float("nan"),
+                                                               ref["i_cr_measured"]))
+
+# 2b. the lift-off test: this bed's bottom layer keeps sigma'/sigma'0 = 0.064 at 1.5 i_cr (the top sieve
+# holds it), so a partial report of it keeps no onset; with that value below 0.05 (the failure threshold of
+# analysis/CriticalOnset.hpp) the onset is the analysis's trend stage again.
+from fluidise import column_report  # noqa: E402
+part = dict(meta, partial={"completed": 4, "stages": 5})
+bottom = column_report.sigma_ratio(ref_series)[-1]
+on = column_report.onset(ref_series, part)
+if column_report.lifted_off(ref_series) or on["stage"] is not None:
+    bad.append("lift-off: bottom sigma'/sigma'0 %s counted as lifted off (onset %r)" % (bottom, on["stage"]))
+lifted = json.loads(json.dumps(ref_series))
+sz0 = lifted["snapshots"][0]["layers"][-1]["sigma"]["zz"]
+lifted["snapshots"][-1]["layers"][-1]["sigma"]["zz"] = 0.04 * sz0
+on = column_report.onset(lifted, part)
+if not column_report.lifted_off(lifted) or on["stage"] != ref_series["critical"]["bed"]["trend"]["stage"]:
+    bad.append("lift-off: a bottom ratio of 0.04 not counted as lifted off (onset %r)" % on["stage"])
+print("lift-off: bottom layer %.3f -> no onset while partial; 0.04 -> onset stage %r" % (bottom[-1], on["stage"]))
+
+# 3. no checkpoint
+empty = os.path.join(work, "empty")
+shutil.rmtree(empty, ignore_errors=True)
+os.makedirs(empty)
+r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.column_report", empty, "--partial"], capture_output=True,
+                   text=True)
+if r.returncode != 2 or "meta.json" not in r.stderr:
+    bad.append("no checkpoint: exit %d, message %r (expected 2 naming meta.json)" % (r.returncode, r.stderr.strip()))
+if os.listdir(empty):
+    bad.append("no checkpoint: wrote %s" % os.listdir(empty))
+print("no checkpoint: exit %d: %s" % (r.returncode, r.stderr.strip()))
+
+if bad:
+    raise SystemExit("partial report: " + "; ".join(bad))
+print("partial report: ok")

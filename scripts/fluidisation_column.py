@@ -661,12 +661,11 @@ def saturate(st, prog):
 
 def restore(st):
     """The scene and the fluid of the last completed stage (checkpoint/)."""
-    ck = os.path.join(st.out, "checkpoint")
-    O.load(os.path.join(ck, "scene.bin.gz"))
+    O.load(st.checkpoint_path("scene"))
     fy.strip_subdomains(O)  # a checkpoint of an --mpi run holds yade.mpy's subdomain bodies
     engines(st.params, st.params["damping_wet"])
     eng = make_engine(st, st.dt_dem)
-    eng.coupler.set_state(np.load(os.path.join(ck, "fluid.npy")))
+    eng.coupler.set_state(np.load(st.checkpoint_path("fluid")))
     print("[column] resumed %s after stage %d (%s) at t = %.4g s" % (st.out, st.completed, st.rows[-1].stage, O.time),
           file=sys.stderr)
     return eng

@@ -133,7 +133,27 @@ with tempfile.TemporaryDirectory() as out:
     st.save_checkpoint(lambda path: open(path, "w").close(), np.arange(4.0))
     back = column.ColumnState.resume(out)
     check(back.to_json() == json.loads(json.dumps(st.to_json())), "checkpoint metadata round trip")
-    check(np.array_equal(np.load(os.path.join(out, "checkpoint", "fluid.npy")), np.arange(4.0)), "fluid state saved")
+    check(np.array_equal(np.load(back.checkpoint_path("fluid")), np.arange(4.0)), "fluid state saved")
+    # the next stage's checkpoint: files named by stage, meta.json names them, the previous ones go
+    st.completed = 1
+    st.save_checkpoint(lambda path: open(path, "w").close(), np.arange(5.0))
+    back = column.ColumnState.resume(out)
+    check(back.checkpoint_files == dict(scene="scene_01.bin.gz", fluid="fluid_01.npy")
+          and np.array_equal(np.load(back.checkpoint_path("fluid")), np.arange(5.0)), "stage 1's checkpoint")
+    check(sorted(os.listdir(os.path.join(out, "checkpoint"))) == ["fluid_01.npy", "meta.json", "scene_01.bin.gz"],
+          "stage 0's files removed: %s" % sorted(os.listdir(os.path.join(out, "checkpoint"))))
+    # a kill between the new files and meta.json: the previous checkpoint is still whole
+    st.completed = 2
+    real_write = column.write_json
+    column.write_json = lambda path, obj: (_ for _ in ()).throw(KeyboardInterrupt("killed"))
+    try:
+        st.save_checkpoint(lambda path: open(path, "w").close(), np.arange(6.0))
+    except KeyboardInterrupt:
+        pass
+    column.write_json = real_write
+    back = column.ColumnState.resume(out)
+    check(back.completed == 1 and np.array_equal(np.load(back.checkpoint_path("fluid")), np.arange(5.0)),
+          "killed before meta.json: stage 1's checkpoint (stage %d) resumes" % back.completed)
     try:
         column.ColumnState.resume(os.path.join(out, "missing"))
         check(False, "resume of a missing run raises")

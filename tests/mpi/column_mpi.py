@@ -158,7 +158,7 @@ def kill(yade, mpiexec, script, dry, out):
         meta = json.load(f)
     if meta["completed"] != 1:
         failures.append("the checkpoint says stage %s, expected 1" % meta["completed"])
-    fluid = np.load(os.path.join(ck, "fluid.npy"))
+    fluid = np.load(os.path.join(ck, meta["checkpoint_files"]["fluid"]))
     if not np.all(np.isfinite(fluid)) or fluid.size == 0:
         failures.append("the fluid state of the checkpoint is empty or not finite")
     snaps = sorted(os.listdir(os.path.join(out, "snapshots")))

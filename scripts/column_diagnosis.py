@@ -4,7 +4,8 @@ the rattlers, the deposition's equilibrium and the sliding tolerance, measured o
 
 usage: /usr/bin/python3 scripts/column_diagnosis.py RUN_DIR [RUN_DIR ...] [-o OUT.md]
 
-For each run (its hydrostatic snapshot and its onset state, the layers of its analysis plan):
+For each run (its hydrostatic snapshot and its onset state, the layers of its analysis plan; a run still
+going, without summary.json, gives its latest completed stage instead of the onset state):
 - Z (contacts with any particle, the analysis's convention) and Z_in_layer (contacts with particles of
   the same layer only), per layer, next to the paper's 4.811 (top) to 5.405 (bottom) at rest;
 - the share of rattlers (n_c <= 1) and Z over the other grains (a frictionless deposition of stiff
@@ -57,11 +58,16 @@ def rattlers(row):
 def diagnose(run):
     with open(os.path.join(run, "checkpoint", "meta.json")) as f:
         meta = json.load(f)
-    with open(os.path.join(run, "summary.json")) as f:
-        sm = json.load(f)
     plan = meta["bed"]["plan"]
     snaps = meta["snapshots"]
-    k_on = next(k for k, r in enumerate(meta["rows"]) if r["stage"] == sm["onset_stage"])
+    if os.path.exists(os.path.join(run, "summary.json")):
+        with open(os.path.join(run, "summary.json")) as f:
+            onset_stage = json.load(f)["onset_stage"]
+        k_on = next(k for k, r in enumerate(meta["rows"]) if r["stage"] == onset_stage)
+        state = "onset state %s" % onset_stage
+    else:  # a run still going: its latest completed stage (below i_cr, the paper's sliding bound applies)
+        k_on = meta["completed"]
+        state = "latest stage so far %s (run still going; not the onset state)" % meta["rows"][k_on]["stage"]
     rest = analyse([snaps[0]], plan, snaps[0], ["--metrics", "z,ms"])[0]
     lines = ["### %s (E = %.3g Pa, %d grains, %s)" % (os.path.basename(os.path.normpath(run)), meta["params"]["young"],
                                                     len(meta["ids"]), plan and "%d layers of %.2f mm" % (
@@ -74,9 +80,11 @@ def diagnose(run):
         share, z = rattlers(row)
         lines.append("| %s | %.3f | %.3f | %.3f | %.3f |" % ("layer %d" % row["layer"] if "layer" in row else "bed",
                                                            row["Z"], row["Z_in_layer"], share, z))
-    lines += ["", "paper at rest: Z 4.811 (top) to 5.405 (bottom)", "",
-              "| onset state %s (i_o %.3f): slide tolerance | %s |" % (sm["onset_stage"], meta["rows"][k_on]["i_o_target"],
-                                                                       " | ".join("%g" % t for t in TOLERANCES)),
+    lines += ["", "paper at rest: Z 4.811 (top) to 5.405 (bottom)", ""]
+    if k_on == 0:
+        return lines + ["no seepage stage completed yet", ""]
+    lines += ["| %s, i_o %.3f: slide tolerance | %s |" % (state, meta["rows"][k_on]["i_o_target"],
+                                                        " | ".join("%g" % t for t in TOLERANCES)),
               "|---|" + "---|" * len(TOLERANCES)]
     sc = {}
     for t in TOLERANCES:

@@ -3,7 +3,7 @@
 
 usage: yade -n -x scripts/fluidisation_column.py [--preset demo|paper|reference|test] [--out DIR] [--yes]
            [--stages f1,f2,..] [--psd FILE | --packing SNAPSHOT.h5] [--set KEY=VALUE ...]
-           [--stop-after K] [--resume DIR] [--dry-from RUN_DIR] [--fields]
+           [--stop-after K] [--resume DIR] [--dry-from RUN_DIR] [--fields] [--checkpoint-every SECONDS]
        mpiexec -n N yade -n -x scripts/fluidisation_column.py --mpi [options as above]   (N >= 2)
 
 Stages (each printed with progress on stderr):
@@ -29,8 +29,9 @@ of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside i
 Output in DIR (default results/column-<preset>): snapshots/*.h5 (with --fields also the lattice's 3D
 fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chains at rest, at onset and
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
-state of the last completed stage; --resume DIR continues a killed run from there with the same results
-to round-off).
+state of the last completed stage, and of a stage in progress every --checkpoint-every s of wall time,
+default 1800, not with --mpi; --resume DIR continues a killed run from there with the same results to
+round-off).
 --mpi (under mpiexec, N >= 2 ranks): the DEM of every stage (deposition, friction, coupled stages) runs on
 YADE's MPI engine (yade.mpy) over the N - 1 worker ranks, the lattice, snapshots, checkpoints and the
 analysis on rank 0 (fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI
@@ -133,6 +134,8 @@ P = dict(
     #                         snapshot (--fields; ParaView through fluidise export; ~5-10 B per cell compressed)
 )
 
+CHECKPOINT_EVERY = 1800.0  # wall time [s] between checkpoints of a stage in progress (--checkpoint-every)
+
 PRESETS = {
     # The README's default: the whole pipeline in ~15 minutes on 2 cores. Scaled down: 2000 grains
     # instead of 17,607, E = 0.3 MPa instead of 70 GPa (the stresses are < 60 Pa, so the Hertz overlaps
@@ -171,7 +174,7 @@ DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "
 # ---- command line -------------------------------------------------------------------------------
 def parse_args(argv):
     a = dict(preset="demo", out=None, yes=False, stages=None, psd=None, sets=[], stop_after=None, resume=None,
-             packing=None, dry_from=None, mpi=False)
+             packing=None, dry_from=None, mpi=False, checkpoint_every=CHECKPOINT_EVERY)
     it = iter(argv)
     flags = {"--preset": "preset", "--out": "out", "--psd": "psd", "--packing": "packing", "--resume": "resume",
              "--dry-from": "dry_from"}
@@ -191,6 +194,10 @@ def parse_args(argv):
                 a["sets"].append(next(it))
             elif tok == "--stop-after":
                 a["stop_after"] = int(next(it))
+            elif tok == "--checkpoint-every":
+                a["checkpoint_every"] = float(next(it))
+                if not a["checkpoint_every"] >= 0:
+                    raise ValueError("a wall time >= 0 [s], got %r" % a["checkpoint_every"])
             elif tok in ("-h", "--help"):
                 print(__doc__)
                 sys.exit(0)
@@ -447,31 +454,48 @@ def sampling(p, dt_lbm):
     return max(1, int(round(p["sample_time"] / dt_lbm))), int(round(p["ramp_time"] / dt_lbm))
 
 
-def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
+def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=None, every=None, resumed=None):
     """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
     height) held constant, run until steady or stage_max_time. The gradient moves from the previous
     stage's G_prev to G along a half cosine over ramp_time (a step change rings the weakly
     compressible lattice with pressure waves that take longer to die out than the ramp). The DEM step
-    is set at the start and shortened whenever the contacts need it (checked at every sample)."""
+    is set at the start and shortened whenever the contacts need it (checked at every sample).
+    Every ``every`` s of wall time (at a sample) ``save(progress)`` checkpoints the stage in progress
+    (a stage can run for hours); ``resumed``, such a progress dict, continues it where it was saved."""
     p = st.params
     G = p["rho_f"] * p["g"] * i_o
     chunk, ramp = sampling(p, eng.dt_lbm)
+    applied = [0.0]
 
     def apply(frac):
+        applied[0] = frac
         g = G_prev + (G - G_prev) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
         if g != 0:
             eng.set_seepage(g, 0.0, None, head_height=head_height)
         else:
             eng.set_seepage(0.0, 0.0, 0.0)
-    step0 = eng.coupler.lbm_step
-    apply(0.0 if ramp > 0 else 1.0)
-    eng.set_dem_step(wet_step(st, eng))
-    prog.start_stage("%s (i_o = %.3f, n_sub %d)" % (name, i_o, eng.n_sub))
     win = SteadyWindow(["q", "v"], p["steady_window"], p["steady_tol"], [p["q_floor"], p["v_floor"]])
-    t0, w0, c0 = O.time, time.time(), time.process_time()
-    ma_max = 0.0
+    pr = resumed or dict(done=0, t0=O.time, wall=0.0, cpu=0.0, ma_max=0.0, samples=[], applied=0.0 if ramp > 0 else 1.0,
+                         timings=dict(lbm=0.0, mapping=0.0, conversion=0.0, python=0.0))
+    step0 = eng.coupler.lbm_step - pr["done"]
+    apply(pr["applied"])
+    for q_, v_ in pr["samples"]:
+        win.add(q=q_, v=v_)
+    if resumed is None:
+        eng.set_dem_step(wet_step(st, eng))
+    prog.start_stage("%s (i_o = %.3f, n_sub %d)%s" % (name, i_o, eng.n_sub, " resumed" if resumed else ""))
+    t0, w0, c0 = pr["t0"], time.time() - pr["wall"], time.process_time() - pr["cpu"]
+    ma_max = pr["ma_max"]
+    samples = list(pr["samples"])
     py0 = dict(eng.timings)
     eng.coupler.reset_timings()
+    last_save = time.time()
+
+    def spent():
+        ct = eng.coupler.timings()
+        return dict(lbm=pr["timings"]["lbm"] + ct["lbm"], mapping=pr["timings"]["mapping"] + ct["mapping"],
+                    conversion=pr["timings"]["conversion"] + ct["conversion"],
+                    python=pr["timings"]["python"] + sum(eng.timings[k] - py0[k] for k in ("gather", "scatter")))
     while True:
         done = eng.coupler.lbm_step - step0
         if done < ramp:
@@ -481,6 +505,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
+        samples = (samples + [(q, v)])[-p["steady_window"]:]
         t = O.time - t0
         steady = t >= p["stage_min_time"] and done + chunk >= ramp and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
@@ -490,13 +515,16 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
         dt = wet_step(st, eng)
         if dt < O.dt:
             eng.set_dem_step(dt)
+        if save is not None and every is not None and time.time() - last_save >= every:
+            save(dict(done=eng.coupler.lbm_step - step0, t0=t0, wall=time.time() - w0, cpu=time.process_time() - c0,
+                      ma_max=ma_max, samples=samples, applied=applied[0], timings=spent()))
+            last_save = time.time()
     ov = None
     if _MPI is not None:  # --mpi: overlaps from the workers (a merge loses them), then the whole scene back on the
         ov = eng.overlaps()  # master for the stage's end state, snapshot and checkpoint
         eng.merge()
     wall = time.time() - w0
-    ct = eng.coupler.timings()
-    t_py = sum(eng.timings[k] - py0[k] for k in ("gather", "scatter"))
+    ct = spent()
     if ov is None:
         ov = fy.contact_state(O, st.ids)["overlap_d"]
     st.dt_dem = O.dt
@@ -505,8 +533,8 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0):
                     mach_max=ma_max, dt_dem=O.dt, n_sub=eng.n_sub,
                     overlap_max_d=float(ov.max()) if len(ov) else 0.0,
                     overlap_mean_d=float(ov.mean()) if len(ov) else 0.0, wall=wall, wall_lbm=ct["lbm"],
-                    wall_mapping=ct["mapping"], wall_python=t_py,
-                    wall_dem_other=wall - ct["lbm"] - ct["mapping"] - ct["conversion"] - t_py,
+                    wall_mapping=ct["mapping"], wall_python=ct["python"],
+                    wall_dem_other=wall - ct["lbm"] - ct["mapping"] - ct["conversion"] - ct["python"],
                     cpu=time.process_time() - c0)
 
 
@@ -666,8 +694,9 @@ def restore(st):
     engines(st.params, st.params["damping_wet"])
     eng = make_engine(st, st.dt_dem)
     eng.coupler.set_state(np.load(st.checkpoint_path("fluid")))
-    print("[column] resumed %s after stage %d (%s) at t = %.4g s" % (st.out, st.completed, st.rows[-1].stage, O.time),
-          file=sys.stderr)
+    print("[column] resumed %s after stage %d (%s)%s at t = %.4g s"
+          % (st.out, st.completed, st.rows[-1].stage, "" if not st.in_stage else
+             ", in stage %d after %d LBM steps" % (st.in_stage["stage"], st.in_stage["done"]), O.time), file=sys.stderr)
     return eng
 
 
@@ -713,10 +742,20 @@ def run(a):
     for k in range(st.completed + 1, len(st.params["stages"]) + 1):
         if stop_after is not None and st.completed >= stop_after:
             break
+
+        def save_in_stage(progress, k=k):  # the stage in progress, every --checkpoint-every s of wall time
+            st.in_stage = dict(progress, stage=k)
+            st.dt_dem = O.dt
+            checkpoint(st, eng)
+            print("[column] stage %d in progress checkpointed (%d LBM steps done)" % (k, progress["done"]),
+                  file=sys.stderr, flush=True)
+        resumed = st.in_stage if st.in_stage and st.in_stage["stage"] == k else None
         st.rows.append(coupled_stage(st, eng, "stage%d" % k, st.i_o(k), prog, head_height=st.rows[0].bed_top,
-                                     G_prev=st.rows[-1].gradient))
+                                     G_prev=st.rows[-1].gradient, resumed=resumed,
+                                     # --mpi: a checkpoint merges the scene on rank 0, which only a stage's end does
+                                     save=save_in_stage if _MPI is None else None, every=a["checkpoint_every"]))
         st.snapshots.append(snapshot(st, eng, k, "stage%d" % k))
-        st.completed = k
+        st.completed, st.in_stage = k, None
         checkpoint(st, eng)
     if st.completed < len(st.params["stages"]):
         print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)

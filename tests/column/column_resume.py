@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: MIT
 """Resume after a kill: run the test column, SIGKILL it once its dry state is saved (before its first
 checkpoint: a long deposition must not be lost), resume it with --resume, SIGKILL it again once stage 1
-is checkpointed, resume it up to the next stage, and (mode ``compare``) check that stage against an
-unbroken run (to round-off: see the tolerances in compare()).
+is checkpointed, resume it with a checkpoint at every sample (--checkpoint-every 0), SIGKILL it a third
+time in the middle of stage 2 (a stage in progress checkpointed after >= 100 LBM steps), resume it to the
+end of that stage, and (mode ``compare``) check that stage against an unbroken run (to round-off: see the
+tolerances in compare()).
 
 Mode ``compact``: the unbroken run's compact dry state alone (checkpoint/dry.json and dry.npz, no YADE
 save: fluidise.yade.save_state) as --dry-from, up to the hydrostatic stage; ``compare`` then checks that
@@ -28,6 +30,16 @@ def completed(d):
         return -1
 
 
+def in_stage(d):
+    """The stage in progress of the checkpoint and its LBM steps done, or (None, 0)."""
+    try:
+        with open(os.path.join(d, "checkpoint", "meta.json")) as f:
+            p = json.load(f).get("in_stage")
+        return (p["stage"], p["done"]) if p else (None, 0)
+    except (OSError, ValueError, KeyError):
+        return None, 0
+
+
 def dry_saved(d):
     return os.path.exists(os.path.join(d, "checkpoint", "dry.json"))
 
@@ -51,8 +63,15 @@ def run(yade, script, d):
             raise SystemExit("the first kill came too late: a stage was already checkpointed")
         print("killed after the dry state was saved, before the first checkpoint; resuming")
         run_until(base + ["--resume", d], log, lambda: completed(d) >= 1, "stage 1 was checkpointed")
-    k = completed(d)
-    print("killed after stage %d was checkpointed; resuming to stage %d" % (k, k + 1))
+        k = completed(d)
+        print("killed after stage %d was checkpointed; resuming with a checkpoint at every sample" % k)
+        run_until(base + ["--resume", d, "--checkpoint-every", "0"], log, lambda: in_stage(d)[1] >= 100,
+                  "stage %d in progress was checkpointed after 100 LBM steps" % (k + 1))
+    stage, done = in_stage(d)
+    if stage != k + 1 or completed(d) != k:
+        raise SystemExit("the third kill: the checkpoint is at stage %s in progress after stage %d, expected %d after %d"
+                         % (stage, completed(d), k + 1, k))
+    print("killed in stage %d after %d LBM steps; resuming it to its end" % (stage, done))
     r = subprocess.run(base + ["--resume", d, "--stop-after", str(k + 1)])
     if r.returncode != 0:
         raise SystemExit("--resume failed with exit %d" % r.returncode)

@@ -138,9 +138,9 @@ with tempfile.TemporaryDirectory() as out:
     st.completed = 1
     st.save_checkpoint(lambda path: open(path, "w").close(), np.arange(5.0))
     back = column.ColumnState.resume(out)
-    check(back.checkpoint_files == dict(scene="scene_01.bin.gz", fluid="fluid_01.npy")
+    check(back.checkpoint_files == dict(scene="scene_0002.bin.gz", fluid="fluid_0002.npy")
           and np.array_equal(np.load(back.checkpoint_path("fluid")), np.arange(5.0)), "stage 1's checkpoint")
-    check(sorted(os.listdir(os.path.join(out, "checkpoint"))) == ["fluid_01.npy", "meta.json", "scene_01.bin.gz"],
+    check(sorted(os.listdir(os.path.join(out, "checkpoint"))) == ["fluid_0002.npy", "meta.json", "scene_0002.bin.gz"],
           "stage 0's files removed: %s" % sorted(os.listdir(os.path.join(out, "checkpoint"))))
     # a kill between the new files and meta.json: the previous checkpoint is still whole
     st.completed = 2

@@ -247,6 +247,8 @@ class ColumnState:
     cpu_dry: float = 0.0
     # the checkpoint's scene and fluid files (in checkpoint/, named by stage; older runs: scene.bin.gz, fluid.npy)
     checkpoint_files: dict = field(default_factory=lambda: dict(scene="scene.bin.gz", fluid="fluid.npy"))
+    saves: int = 0                                 # checkpoints written (names the files)
+    in_stage: dict = None                          # a stage in progress (its progress), None at a stage's end
 
     @classmethod
     def fresh(cls, params, out):
@@ -266,7 +268,8 @@ class ColumnState:
                        dt_dem=j["dt_dem"], dry=j["dry"], bed=Bed(**bed), rows=[StageRow(**r) for r in j["rows"]],
                        snapshots=j["snapshots"], completed=j["completed"], wall_dry=j.get("wall_dry", 0.0),
                        cpu_dry=j.get("cpu_dry", 0.0),
-                       checkpoint_files=j.get("checkpoint_files", dict(scene="scene.bin.gz", fluid="fluid.npy")))
+                       checkpoint_files=j.get("checkpoint_files", dict(scene="scene.bin.gz", fluid="fluid.npy")),
+                       saves=j.get("saves", 0), in_stage=j.get("in_stage"))
         except (ValueError, KeyError, TypeError) as e:
             raise ColumnError("--resume %s: %s is not a checkpoint of this version (%s)" % (out, path, e))
 
@@ -288,7 +291,8 @@ class ColumnState:
         return dict(params=self.params, paper=PAPER_VALUES, geometry=asdict(self.geometry), ids=self.ids,
                     dt_dem=self.dt_dem, dry=self.dry, bed=bed, rows=[asdict(r) for r in self.rows],
                     snapshots=self.snapshots, completed=self.completed, wall_dry=self.wall_dry,
-                    cpu_dry=self.cpu_dry, checkpoint_files=self.checkpoint_files,
+                    cpu_dry=self.cpu_dry, checkpoint_files=self.checkpoint_files, saves=self.saves,
+                    in_stage=self.in_stage,
                     # flat copies for readers of the first layout (column_report, tests)
                     porosity=bed and bed["porosity"], bed_height=bed and bed["height"], Gs=bed and bed["Gs"],
                     i_cr_terzaghi=bed and bed["i_cr_terzaghi"])
@@ -299,20 +303,20 @@ class ColumnState:
 
     def save_checkpoint(self, save_scene, fluid_state):
         """checkpoint/: the scene (``save_scene(path)``, e.g. YADE's O.save) and the fluid populations
-        (``fluid_state``, an array) in files named by the completed stage, then meta.json, which names them
+        (``fluid_state``, an array) in files named by a save counter, then meta.json, which names them
         (each written to a temporary name and renamed). meta.json is the commit point: a kill at any moment
         leaves the previous checkpoint whole, never a scene of one stage with the metadata of another. The
         stage files it does not name are removed after it."""
         import numpy as np
         ck = os.path.join(self.out, "checkpoint")
         os.makedirs(ck, exist_ok=True)
-        files = dict(scene="scene_%02d.bin.gz" % self.completed, fluid="fluid_%02d.npy" % self.completed)
+        files = dict(scene="scene_%04d.bin.gz" % (self.saves + 1), fluid="fluid_%04d.npy" % (self.saves + 1))
         save_scene(os.path.join(ck, "scene.tmp.bin.gz"))
         os.replace(os.path.join(ck, "scene.tmp.bin.gz"), os.path.join(ck, files["scene"]))
         with open(os.path.join(ck, "fluid.tmp.npy"), "wb") as f:
             np.save(f, np.asarray(fluid_state))
         os.replace(os.path.join(ck, "fluid.tmp.npy"), os.path.join(ck, files["fluid"]))
-        self.checkpoint_files = files
+        self.checkpoint_files, self.saves = files, self.saves + 1
         write_json(os.path.join(ck, "meta.json"), self.to_json())
         for name in os.listdir(ck):  # earlier stages' files, and those of a save killed before its meta.json
             stale = re.fullmatch(r"(scene(_\d+)?\.bin\.gz|fluid(_\d+)?\.npy)", name)

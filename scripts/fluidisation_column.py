@@ -750,6 +750,13 @@ def run(a):
             print("[column] stage %d in progress checkpointed (%d LBM steps done)" % (k, progress["done"]),
                   file=sys.stderr, flush=True)
         resumed = st.in_stage if st.in_stage and st.in_stage["stage"] == k else None
+        if resumed is None and _MPI is None:  # bodies and contacts in id order in memory: faster DEM steps (README;
+            # not where a stage in progress resumes: the fresh contact geometry of a moving bed would differ by more
+            # than round-off from the unbroken run, measured 2e-12 m and 1e-7 of the contact forces in the test column)
+            t_re = time.time()
+            n_re = eng.rebuild_in_id_order()
+            print("[column] stage %d: bodies and %d contacts re-made in id order (%.1f s)" % (k, n_re, time.time() - t_re),
+                  file=sys.stderr, flush=True)
         st.rows.append(coupled_stage(st, eng, "stage%d" % k, st.i_o(k), prog, head_height=st.rows[0].bed_top,
                                      G_prev=st.rows[-1].gradient, resumed=resumed,
                                      # --mpi: a checkpoint merges the scene on rank 0, which only a stage's end does

@@ -16,7 +16,7 @@ endif()
 # Real YADE: each script asserts and exits non-zero on failure (`yade -n -x`).
 if(TARGET _fluidise)
   find_program(YADE_EXECUTABLE yade REQUIRED)
-  foreach(case fixed_sphere_loads snapshot_roundtrip settling_periodic dem_step total_shear force_balance)
+  foreach(case fixed_sphere_loads snapshot_roundtrip settling_periodic dem_step total_shear force_balance rebuild_order)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/yade_${case}.py)
       add_test(NAME yade_${case} COMMAND ${YADE_EXECUTABLE} -n -x ${CMAKE_CURRENT_SOURCE_DIR}/yade_${case}.py
                WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

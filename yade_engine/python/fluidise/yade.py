@@ -94,6 +94,14 @@ class PsmEngine:
         self.timings = dict(gather=0.0, coupler=0.0, scatter=0.0, exchanges=0)  # wall seconds
         self._seepage = None  # (G [Pa/m], z_bottom [m], z_top [m] or None = follow the bed top)
 
+    def rebuild_in_id_order(self):
+        """The scene's bodies and contacts re-made in id order (:func:`rebuild_in_id_order`: the same state,
+        faster DEM steps on a large bed), and this engine re-attached to the new bodies. Returns the number
+        of contacts re-made."""
+        n = rebuild_in_id_order(self.O)
+        self._states = [self.O.bodies[i].state for i in self.ids]
+        return n
+
     # -- seepage -----------------------------------------------------------------------------------
     def set_seepage(self, gradient, z_bottom, z_top=None, head_height=None):
         """Impose upward seepage: a mean excess-pressure gradient ``gradient`` = -dp/dz [Pa/m] (rho_f g i
@@ -435,6 +443,48 @@ def restore_contacts(O, state):
             remember(utils.createInteraction(a, b))
         except RuntimeError as err:
             raise ValueError("contact %d-%d of the saved state: %s" % (a, b, err))
+
+
+def rebuild_in_id_order(O):
+    """Re-create every body (spheres and walls) and every real contact of the scene ``O`` in id order,
+    keeping ids, materials, masses, inertias, motion, the contacts' Hertz-Mindlin memory (as
+    :func:`restore_contacts`), the time, step count and DEM step; the collider re-finds the potential
+    contacts. What it changes is where YADE's objects lie in memory: a scene grown by a deposition (or
+    loaded with O.load) has its contacts in the order they were made, scattered over memory, and a 17,607-grain
+    bed, whose ~100 MB of bodies and contacts do not fit in cache, steps 1.4x faster re-made in id order
+    (measured on the reference run's dry state, see the README). The contacts' geometry is made afresh
+    from the positions, as by a restore: the runs it is part of do it at the same points (each stage's start),
+    so it does not break their reproducibility. Returns the number of contacts re-made. ValueError for a scene with other bodies,
+    holes in its ids or clumps."""
+    from yade import utils
+    kept = []
+    for i, b in enumerate(O.bodies):
+        if b is None or b.id != i:
+            raise ValueError("rebuild_in_id_order: body %d is missing (the ids must run 0..n-1)" % i)
+        kind = type(b.shape).__name__
+        if kind not in ("Sphere", "Wall") or b.isClump or b.isClumpMember:
+            raise ValueError("rebuild_in_id_order: body %d is a %s%s (spheres and walls only)"
+                             % (i, kind, " in a clump" if b.isClumpMember else ""))
+        st = b.state
+        kept.append((kind, b.material, tuple(st.pos), b.shape.radius if kind == "Sphere" else (b.shape.axis, b.shape.sense),
+                     dict(vel=tuple(st.vel), angVel=tuple(st.angVel), ori=st.ori, mass=st.mass, inertia=tuple(st.inertia),
+                          blockedDOFs=st.blockedDOFs), b.dynamic, b.mask))
+    memory = contact_memory(O)
+    order = np.lexsort((memory["contact_ids"][:, 1], memory["contact_ids"][:, 0])) if len(memory["friction"]) else []
+    memory = {k: v[order] for k, v in memory.items()}
+    time_, iter_, dt = O.time, O.iter, O.dt
+    O.interactions.clear()
+    O.bodies.clear()
+    for i, (kind, mat, pos, shape, state, dynamic, mask) in enumerate(kept):
+        b = (utils.sphere(pos, shape, material=mat) if kind == "Sphere"
+             else utils.wall(pos, axis=shape[0], sense=shape[1], material=mat))
+        for key, value in state.items():
+            setattr(b.state, key, value)
+        b.dynamic, b.mask = dynamic, mask
+        if O.bodies.append(b) != i:
+            raise ValueError("rebuild_in_id_order: body %d got another id" % i)
+    restore_contacts(O, dict(memory, time=time_, iter=iter_, dt=dt))
+    return len(memory["friction"])
 
 
 def contact_state(O, ids):

@@ -116,7 +116,7 @@ def summary(series, meta, paper):
     on = onset(series, meta)
     s = on["stage"]
     layers = []
-    for key in ("R", "Ms", "Z", "Z50", "B_R", "Sc"):
+    for key in ("R", "Ms", "Z", "Z_in_layer", "Z50", "B_R", "Sc"):
         vals = _layer_series(series, key)
         for l, row in enumerate(vals):
             if len(layers) <= l:
@@ -124,8 +124,8 @@ def summary(series, meta, paper):
             layers[l][key + "_rest"] = row[0]
             layers[l][key + "_onset"] = row[s] if s is not None else None
     bed = {k + "_onset": (_bed_series(series, k)[s] if s is not None else None)
-           for k in ("R", "Ms", "Z", "Z50", "B_R", "Sc")}
-    bed.update({k + "_rest": _bed_series(series, k)[0] for k in ("R", "Ms", "Z", "Z50", "Sc")})
+           for k in ("R", "Ms", "Z", "Z_in_layer", "Z50", "B_R", "Sc")}
+    bed.update({k + "_rest": _bed_series(series, k)[0] for k in ("R", "Ms", "Z", "Z_in_layer", "Z50", "Sc")})
     bed["S2_rest"] = series["snapshots"][0]["bed"].get("S2")
     bed["S2_rest_below_top"] = _interior_s2(series)
     rows = meta["rows"]
@@ -203,6 +203,11 @@ def summary_text(sm):
         "%-38s %10s   %d" % ("Z50 at onset (bed)", _fmt(sm["bed"]["Z50_onset"], "%.1f"), p["Z50_onset"]),
         "%-38s %10s   %.3g" % ("void-ratio homogeneity S2 at rest", _fmt(sm["bed"]["S2_rest"], "%.3g"), p["S2"]),
         "%-38s %10s" % ("  the same without the top layer", _fmt(sm["bed"]["S2_rest_below_top"], "%.3g")),
+        "%-38s %10s   %.3f / %.3f" % ("Z at rest, top / bottom layer", "%s / %s" % (
+            _fmt(sm["layers"][0].get("Z_rest")), _fmt(sm["layers"][-1].get("Z_rest"))), p["Z_rest_top"],
+            p["Z_rest_bottom"]),
+        "%-38s %10s" % ("  counting same-layer contacts only", "%s / %s" % (
+            _fmt(sm["layers"][0].get("Z_in_layer_rest")), _fmt(sm["layers"][-1].get("Z_in_layer_rest")))),
         ("(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
          "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])) if sm["onset_stage"]
          else "(onset state: not reached: no stage has lifted the bed off the floor)"),
@@ -225,12 +230,12 @@ def summary_text(sm):
         "snapshots: %.1f MB%s; ParaView files in vtk/ (series.pvd)" % (
             sm["snapshot_MB"], " with the 3D fluid fields (--fields)" if sm["fields"] else ""),
         "",
-        "per layer (1 = top)    Z rest  Z onset  Z50 on  Ms onset  R onset  B_R onset %  sliding onset",
+        "per layer (1 = top)    Z rest  (same layer)  Z onset  Z50 on  Ms onset  R onset  B_R onset %  sliding onset",
     ]
     for l in sm["layers"]:
-        lines.append("  layer %2d            %6s  %7s  %6s  %8s  %7s  %11s  %13s" % (
-            l["layer"], _fmt(l["Z_rest"]), _fmt(l["Z_onset"]), _fmt(l["Z50_onset"], "%.1f"), _fmt(l["Ms_onset"]),
-            _fmt(l["R_onset"]), _fmt(l["B_R_onset"], "%.1f"), _fmt(l["Sc_onset"])))
+        lines.append("  layer %2d            %6s  %12s  %7s  %6s  %8s  %7s  %11s  %13s" % (
+            l["layer"], _fmt(l["Z_rest"]), _fmt(l.get("Z_in_layer_rest")), _fmt(l["Z_onset"]), _fmt(l["Z50_onset"], "%.1f"),
+            _fmt(l["Ms_onset"]), _fmt(l["R_onset"]), _fmt(l["B_R_onset"], "%.1f"), _fmt(l["Sc_onset"])))
     lines += ["", "seed paper: Zavg %.3f (top) to %.3f (bottom) at rest, %.1f at onset; B_R %.0f %% (top) to %.0f %% "
               "(bottom) at onset; sliding <= %.0f %% for i_hyd <= 1" % (p["Z_rest_top"], p["Z_rest_bottom"],
                                                                       p["Z_onset"], p["B_R_onset_top"],

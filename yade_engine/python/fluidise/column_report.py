@@ -305,8 +305,12 @@ def figures(series, meta, outdir):
     # 3. Z distributions at the hydrostatic state and at onset (bed)
     snaps = series["snapshots"]
     k_on = on["stage"] if on["stage"] is not None else len(snaps) - 1
+    shown = [(0, "hydrostatic")]
+    if k_on > 0:  # without an onset (a run still going) its latest stage, said so
+        shown.append((k_on, ("onset (%s)" if on["stage"] is not None else "latest stage so far (%s)")
+                      % meta["rows"][k_on]["stage"]))
     fig, ax = plt.subplots(figsize=(5.2, 4.0))
-    for k, lab in ((0, "hydrostatic"), (k_on, "onset (%s)" % meta["rows"][k_on]["stage"])):
+    for k, lab in shown:
         cdf = snaps[k]["bed"].get("Z_cdf") or []
         pdf = [cdf[0]] + [cdf[j] - cdf[j - 1] for j in range(1, len(cdf))] if cdf else []
         off = -0.2 if k == 0 else 0.2

@@ -21,7 +21,7 @@ if(TARGET _fluidise)
       add_test(NAME yade_${case} COMMAND ${YADE_EXECUTABLE} -n -x ${CMAKE_CURRENT_SOURCE_DIR}/yade_${case}.py
                WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
       set_tests_properties(yade_${case} PROPERTIES LABELS "coupling;yade" TIMEOUT 900
-        ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR};FLUIDISE_CLI=$<TARGET_FILE:fluidise>;OMP_NUM_THREADS=1;FLUIDISE_THREADS=1")
+        ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR};FLUIDISE_CLI=$<TARGET_FILE:fluidise>;OMP_NUM_THREADS=1;FLUIDISE_THREADS=1")
     endif()
   endforeach()
 endif()

@@ -22,10 +22,11 @@ import os
 import sys
 
 import numpy as np
-from yade import pack, utils
+from yade import utils
 from yade.wrapper import *  # noqa: F401,F403
 
 import fluidise.yade as fy
+from walled_bed import walled_bed
 
 
 def fail(msg):
@@ -34,20 +35,7 @@ def fail(msg):
     os._exit(1)
 
 
-O.materials.append(FrictMat(young=3e7, poisson=0.3, density=2650, frictionAngle=0.0, label="grains"))
-walls = O.materials.append(FrictMat(young=3e7, poisson=0.3, density=2650, frictionAngle=0.0, label="walls"))
-for w in (utils.wall((0, 0, 0), axis=2, sense=1, material=walls),
-          utils.wall((0, 0, 0), axis=0, sense=1, material=walls), utils.wall((0.01, 0, 0), axis=0, sense=-1, material=walls),
-          utils.wall((0, 0, 0), axis=1, sense=1, material=walls), utils.wall((0, 0.01, 0), axis=1, sense=-1, material=walls)):
-    O.bodies.append(w)
-sp = pack.SpherePack()
-sp.makeCloud((0, 0, 0), (0.01, 0.01, 0.02), rMean=0.0005, rRelFuzz=0.2, num=300, seed=1)
-ids = list(sp.toSimulation())
-O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
-             InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
-                             [Ip2_FrictMat_FrictMat_MindlinPhys()], [Law2_ScGeom_MindlinPhys_Mindlin()]),
-             NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.2)]
-O.dt = 2e-6  # 0.4 x the P-wave step of the smallest sphere
+ids = walled_bed(O)  # 300 spheres above a floor between four walls (walled_bed.py)
 while True:
     O.run(5000, True)
     if O.time > 0.08 and utils.unbalancedForce() < 0.05:

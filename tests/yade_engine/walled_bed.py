@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+"""The small bed of the YADE scripts in this folder: ``n`` spheres (radius 0.5 mm +- 20 %, density 2650,
+E = 30 MPa, frictionless until ``fluidise.yade.set_friction``) in a cloud 20 mm tall above a floor between
+four walls 10 mm apart, Hertz-Mindlin, gravity, local damping 0.2, DEM step 2e-6 s (0.4 x the P-wave step of
+the smallest sphere). Grains first (ids 0..n-1), then the walls."""
+from yade import pack, utils
+from yade.wrapper import (Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Sphere_Sphere_ScGeom,
+                          Ig2_Wall_Sphere_ScGeom, InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_MindlinPhys,
+                          Law2_ScGeom_MindlinPhys_Mindlin, NewtonIntegrator)
+
+
+def walled_bed(O, n=300, seed=1):
+    """Builds the scene in ``O`` (YADE's Omega); returns the grain ids."""
+    O.materials.append(FrictMat(young=3e7, poisson=0.3, density=2650, frictionAngle=0.0, label="grains"))
+    walls = O.materials.append(FrictMat(young=3e7, poisson=0.3, density=2650, frictionAngle=0.0, label="walls"))
+    sp = pack.SpherePack()
+    sp.makeCloud((0, 0, 0), (0.01, 0.01, 0.02), rMean=0.0005, rRelFuzz=0.2, num=n, seed=seed)
+    ids = list(sp.toSimulation())
+    for w in (utils.wall((0, 0, 0), axis=2, sense=1, material=walls),
+              utils.wall((0, 0, 0), axis=0, sense=1, material=walls),
+              utils.wall((0.01, 0, 0), axis=0, sense=-1, material=walls),
+              utils.wall((0, 0, 0), axis=1, sense=1, material=walls),
+              utils.wall((0, 0.01, 0), axis=1, sense=-1, material=walls)):
+        O.bodies.append(w)
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
+                                 [Ip2_FrictMat_FrictMat_MindlinPhys()], [Law2_ScGeom_MindlinPhys_Mindlin()]),
+                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.2)]
+    O.dt = 2e-6
+    return ids

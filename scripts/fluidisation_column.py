@@ -86,6 +86,11 @@ P = dict(
     mu=0.3,                   # grain-grain friction after deposition [-]
     mu_wall=0.3,              # grain-wall friction after deposition [-] (rigid frictional walls)
     deposition_mu=0.0,        # friction during the gravity deposition [-] (0: the paper's dense protocol)
+    deposition_buoyancy=False,  # the dry stages under the grains' weight in water, g (1 - rho_f / rho_s), as a bed
+    #                         deposited in water: saturating it then changes no contact load. False: deposited in
+    #                         air, the saturation takes rho_f / rho_s of the load off, and the wall friction
+    #                         (switched on after the deposition) keeps the deeper layers' dry stresses locked in
+    #                         (the reference bed: sigma'_zz0 = the dry overburden below ~2 widths; README)
     restitution=0.3,          # normal/shear restitution of the Hertz-Mindlin viscous damping [-]
     damping=0.2,              # YADE local damping during dry deposition [-]
     damping_wet=0.05,         # local damping once saturated (the fluid damps physically) [-]
@@ -168,7 +173,8 @@ PRESETS = {
 # may use another rule in its wet stages, e.g. scripts/bench_coupling.sh --set dem_step=pwave).
 DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "mu", "mu_wall", "deposition_mu",
             "restitution", "damping", "seed", "g", "dry_tol", "dry_window", "dry_check_steps", "dry_max_time",
-            "packing")
+            "packing", "deposition_buoyancy")
+DRY_KEYS_ADDED = dict(deposition_buoyancy=False)  # keys added later: the value the older dry states had
 
 
 # ---- command line -------------------------------------------------------------------------------
@@ -293,7 +299,7 @@ def build_scene(st, make_grains=None):
               utils.wall((0, L, 0), axis=1, sense=-1, material=walls),
               utils.wall((0, 0, 0), axis=2, sense=1, material=walls)):
         O.bodies.append(w)
-    engines(p, p["damping"])
+    engines(p, p["damping"], dry_gravity(p))
     st.ids = ids
     return ids
 
@@ -322,7 +328,13 @@ def packing_grains(p, material):
             for x, rad in zip(p["packing"]["position"], p["packing"]["radius"])]
 
 
-def engines(p, damping):
+def dry_gravity(p):
+    """Gravity of the dry stages [m/s^2]: g, or with deposition_buoyancy the grains' weight in water."""
+    return p["g"] * (1.0 - p["rho_f"] / p["rho_s"]) if p.get("deposition_buoyancy") else p["g"]
+
+
+def engines(p, damping, g=None):
+    """YADE's engines; gravity g [m/s^2] (default p["g"], the wet stages')."""
     mm = MatchMaker(algo="val", val=p["restitution"])
     O.engines = [
         ForceResetter(),
@@ -330,7 +342,7 @@ def engines(p, damping):
         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()],
                         [Ip2_FrictMat_FrictMat_MindlinPhys(en=mm, es=mm)],
                         [Law2_ScGeom_MindlinPhys_Mindlin()]),
-        NewtonIntegrator(gravity=(0, 0, -p["g"]), damping=damping, label="newton"),
+        NewtonIntegrator(gravity=(0, 0, -(p["g"] if g is None else g)), damping=damping, label="newton"),
     ]
 
 
@@ -591,7 +603,7 @@ def dry_state(st, prog):
     if _MPI is not None:  # the merged scene, without mpy's subdomains: what --dry-from would load
         O.load(scene)
         fy.strip_subdomains(O)
-        engines(p, p["damping"])
+        engines(p, p["damping"], dry_gravity(p))
     write_json(os.path.join(ck, "dry.json"), dict(params={k: st.params.get(k) for k in DRY_KEYS}, ids=st.ids,
                                                   dry=st.dry, wall_dry=st.wall_dry, cpu_dry=st.cpu_dry,
                                                   run_params=st.params))  # --resume before the first stage
@@ -607,10 +619,11 @@ def read_dry_state(st, run_dir):
     except (OSError, ValueError) as e:
         raise ColumnError("--dry-from %s: no dry state (%s)" % (run_dir, e))
     ours = json.loads(json.dumps({k: st.params.get(k) for k in DRY_KEYS}))
-    diff = [k for k in DRY_KEYS if ours.get(k) != j["params"].get(k)]
+    theirs = dict(DRY_KEYS_ADDED, **j["params"])
+    diff = [k for k in DRY_KEYS if ours.get(k) != theirs.get(k)]
     if diff:
         raise ColumnError("--dry-from %s: its dry state has other %s" % (run_dir, ", ".join(
-            "%s (%r, here %r)" % (k, j["params"].get(k), ours.get(k)) for k in diff)))
+            "%s (%r, here %r)" % (k, theirs.get(k), ours.get(k)) for k in diff)))
     j["scene"] = os.path.join(ck, "dry.bin.gz")
     if not os.path.exists(j["scene"]):  # the compact DEM state (fluidise.yade.save_state) will do
         j["scene"] = os.path.join(ck, "dry.npz")
@@ -652,7 +665,7 @@ def load_dry_state(st, dry):
     else:
         O.load(dry["scene"])
         fy.strip_subdomains(O)  # a dry state of an --mpi run holds yade.mpy's subdomain bodies
-        engines(p, p["damping"])
+        engines(p, p["damping"], dry_gravity(p))
     st.ids, st.dry = dry["ids"], dry["dry"]
     st.wall_dry, st.cpu_dry = dry["wall_dry"], dry["cpu_dry"]
     print("[column] dry state from %s (%d grains)" % (dry["scene"], len(st.ids)), file=sys.stderr)
@@ -665,6 +678,7 @@ def saturate(st, prog):
     geo.set_bed_height(fbed.bed_top(pos, r), p["headroom"])  # the settled bed, not the estimate
     O.bodies.append(utils.wall((0, 0, geo.z_sieve), axis=2, sense=-1, material=O.materials[1]))
     O.engines[-1].damping = p["damping_wet"]
+    O.engines[-1].gravity = (0, 0, -p["g"])  # the full weight, with the fluid's buoyancy (deposition_buoyancy)
     eng = make_engine(st, dem_step(st, 0.0))
     print("[column] lattice %s = %d cells, dx %.4g mm, dt_LBM %.4g s"
           % ("x".join(map(str, eng.coupler.grid_size)), geo.cells, geo.dx * 1e3, eng.dt_lbm), file=sys.stderr,
@@ -730,6 +744,8 @@ def run(a):
         if p["preset"] in ("paper", "reference") and not a["yes"]:
             print("[column] the %s preset is a long run: add --yes to start it" % p["preset"], file=sys.stderr)
             return 3
+        if _MPI is not None and p.get("deposition_buoyancy"):
+            raise ColumnError("deposition_buoyancy = True is not tested with --mpi: run it without --mpi")
         dry = read_dry_state(st, a["dry_from"]) if a["dry_from"] else None
         os.makedirs(os.path.join(st.out, "snapshots"), exist_ok=True)
         if dry:

@@ -28,13 +28,20 @@ add_test(NAME column_frictionless
 # The report of a run still going (fluidise.column_report --partial) on the unbroken run's stages.
 add_test(NAME column_partial_report
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_partial_report.py ${dir}/unbroken ${dir}/partial)
+# The hydrostatic state's effective stress against the overburden: deposited in air (the unbroken run: the
+# dry stress stays locked in by the wall friction) and in water (deposition_buoyancy: the buoyant overburden).
+add_test(NAME column_overburden
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_overburden.py ${dir}/unbroken)
+add_test(NAME column_buoyant_deposition
+         COMMAND sh -c "rm -rf '${dir}/buoyant' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set deposition_buoyancy=True --stop-after 0 --out '${dir}/buoyant' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_overburden.py' '${dir}/buoyant' --buoyant")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing column_compact_dry column_partial_report PROPERTIES FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden PROPERTIES
+                     FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
-                     column_frictionless column_partial_report PROPERTIES
+                     column_frictionless column_partial_report column_overburden column_buoyant_deposition PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)

@@ -71,6 +71,7 @@ RULES = dict(
     steady_tol=_num(0), q_floor=_num(0), v_floor=_num(0), stage_min_time=_num(0, lo_open=False),
     stage_max_time=_num(0), layers=_num(1, lo_open=False, integer=True), boundary_dmax=_num(0, lo_open=False),
     rev_dmax=_num(0), fields=lambda v: None if isinstance(v, bool) else "True or False",
+    deposition_buoyancy=lambda v: None if isinstance(v, bool) else "True or False",
     shear_law=_word("incremental", "total"),
     average_forces=lambda v: None if v is None or isinstance(v, bool) else "None (with solid-eq only), True or False",
 )

@@ -156,6 +156,20 @@ def design_speed(dx, dt_lbm):
 C_DRY = 1 / 0.6e6
 
 
+# YADE's wet DEM cost [s per grain-step] (yade -j2, Hertz-Mindlin, a settled bed; measured on the 2-core VM):
+# 1.05 us at 2000 grains (scripts/bench_coupling.sh, idle machine, E = 30 MPa) and 2.4 us at 17,607 (the
+# reference run's stage 2, contacts re-made in id order; 4.5 us before): a large bed's bodies and contacts,
+# ~6 kB a grain, do not fit in cache. Log-log between the two, flat outside.
+DEM_COST = ((2000, 1.05e-6), (17607, 2.4e-6))
+
+
+def dem_cost(n_grains):
+    """YADE's wet DEM cost [s per grain-step] for a bed (or a worker's part of it) of ``n_grains``."""
+    (n0, c0), (n1, c1) = DEM_COST
+    n = min(max(float(n_grains), n0), n1)
+    return c0 * (c1 / c0) ** (math.log(n / n0) / math.log(n1 / n0))
+
+
 def estimate(p, geo):
     """Memory and run-time estimate printed before starting (rates measured on the 2-core VM). The wet
     DEM step is the stiffness rule's design impact on the smallest grain, shortened by the settled
@@ -184,7 +198,7 @@ def estimate(p, geo):
                                                                                           p["young"])))
     lbm_steps = (len(p["stages"]) + 1) * p["stage_max_time"] / dt_lbm
     t_lbm = lbm_steps * cells / 9e6                      # ~9 MLUPS for a packed bed, 2 threads
-    t_dem = lbm_steps * n_sub * p["n_grains"] / 1.2e6    # ~1.2e6 grain-steps/s (YADE, 1 thread)
+    t_dem = lbm_steps * n_sub * p["n_grains"] * dem_cost(p["n_grains"])
     t_dry = 0.25 * 2 * p["dry_max_time"] / dt_dry * p["n_grains"] * C_DRY  # dry equilibria end at ~1/4 of the cap
     return dict(memory_GB=mem / 1e9, lattice="%dx%dx%d" % (geo.n_lat, geo.n_lat, cells // geo.n_lat ** 2),
                 dt_lbm=dt_lbm, n_sub=n_sub, n_sub_pwave=n_pwave, lbm_steps_max=int(lbm_steps),

@@ -46,7 +46,7 @@ import numpy as np
 
 from yade import mpy
 
-from .column import C_DRY
+from .column import C_DRY, dem_cost
 from .yade import (PsmEngine, contact_memory, counted_contacts, force_balance, remembered_contacts, set_friction,
                    stable_dem_step, unbalanced_of)
 
@@ -227,7 +227,7 @@ def restore_cut_contacts():
 # (the workers sleep meanwhile, so the master's OpenMP threads may use every core of its node):
 #   t = n_sub (C_DEM N / W + O_MPY) + C_EX_WORKER N / W + C_EX_MASTER N + cells / (R_CELL threads)
 # The rates of the serial estimate (fluidise.column.estimate) and, measured on the 2-core VM (tests/mpi):
-C_DEM = 1 / 1.2e6            # DEM [s per grain-step], YADE -j1, Hertz-Mindlin (column.estimate's rate)
+# DEM [s per grain-step]: fluidise.column.dem_cost(N), which grows with the grains a process holds (cache)
 R_CELL = 4.5e6               # lattice [cells/s per thread] (column.estimate: 9e6 on 2 threads)
 C_EX_WORKER = 2.7e-6         # a worker's gather + setPermF/T [s per grain] (DESIGN: 1.5 + 1.2 us)
 C_EX_MASTER = 0.15e-6        # master: Gatherv + Scatterv of 15 doubles (0.027 ms / 600 grains measured,
@@ -246,10 +246,10 @@ def projection(n_grains, cells, n_sub, lbm_steps, serial_hours, cores, overhead=
     each (fluidise.column.C_DRY), which become C_DRY N / W + overhead (the checks between them, one
     collective per dry_check_steps DEM steps, are left out)."""
     w = max(1, cores - 1)
-    t_dem = n_sub * (C_DEM * n_grains / w + overhead)
+    t_dem = n_sub * (dem_cost(n_grains / w) * n_grains / w + overhead)
     t_ex = C_EX_WORKER * n_grains / w + C_EX_MASTER * n_grains
     t_fluid = cells / (R_CELL * min(cores, NODE_CORES))
-    serial_wet = lbm_steps * (cells / (2 * R_CELL) + n_sub * n_grains * C_DEM)
+    serial_wet = lbm_steps * (cells / (2 * R_CELL) + n_sub * n_grains * dem_cost(n_grains))
     dry_steps = max(0.0, serial_hours * 3600 - serial_wet) / (C_DRY * n_grains)
     dry = dry_steps * (C_DRY * n_grains / w + overhead)
     wet = lbm_steps * (t_dem + t_ex + t_fluid)

@@ -618,7 +618,7 @@ def read_dry_state(st, run_dir):
             j = json.load(f)
     except (OSError, ValueError) as e:
         raise ColumnError("--dry-from %s: no dry state (%s)" % (run_dir, e))
-    ours = json.loads(json.dumps({k: st.params.get(k) for k in DRY_KEYS}))
+    ours = json.loads(json.dumps({k: st.params.get(k, DRY_KEYS_ADDED.get(k)) for k in DRY_KEYS}))
     theirs = dict(DRY_KEYS_ADDED, **j["params"])
     diff = [k for k in DRY_KEYS if ours.get(k) != theirs.get(k)]
     if diff:

@@ -261,7 +261,7 @@ class ColumnState:
     completed: int = -1                            # stages done: 0 = hydrostatic, k = stage k
     wall_dry: float = 0.0                          # wall time of the dry equilibria [s]
     cpu_dry: float = 0.0
-    # the checkpoint's scene and fluid files (in checkpoint/, named by stage; older runs: scene.bin.gz, fluid.npy)
+    # the checkpoint's scene and fluid files (in checkpoint/, named by a save counter; older runs: scene.bin.gz, fluid.npy)
     checkpoint_files: dict = field(default_factory=lambda: dict(scene="scene.bin.gz", fluid="fluid.npy"))
     saves: int = 0                                 # checkpoints written (names the files)
     in_stage: dict = None                          # a stage in progress (its progress), None at a stage's end

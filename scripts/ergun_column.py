@@ -2,6 +2,7 @@
 """Pressure-driven flow through a fixed (frozen) YADE packing against Ergun's equation (150, 1.75).
 
 usage: yade -n -x scripts/ergun_column.py [OUTDIR] [--quick] [--models trt:0.56:nt,bgk:0.56:nt,...]
+           [--cells N] [--deposition-mu MU] [--drho D1,D2,...]
 
 A polydisperse bed is deposited by gravity in YADE (periodic laterally, floor wall), then frozen. The
 PSM fluid (periodic x, y; pressure inlet at the bottom, outlet at the top) is driven by several
@@ -36,6 +37,7 @@ P = dict(
     cells_per_dmin=6,             # resolution: dx = d_min / cells_per_dmin
     rho_f=1000.0, nu=1e-6,        # water [kg/m^3], [m^2/s]
     rho_s=2650.0, young=5e7,      # grains (deposition only) [kg/m^3], [Pa]
+    deposition_mu=0.3,            # friction during the deposition [-] (0: a dense bed, like the column's)
     # imposed inlet-outlet pressure drops, as lattice density differences [-]: the lattice is a weakly
     # compressible fluid, so a drop is kept to a few per cent of rho0 (at tau = 0.56 and dx = 0.13 mm a
     # hydraulic gradient of 1 over 10 mm would already be a density jump of ~2, i.e. meaningless)
@@ -57,7 +59,8 @@ def deposit():
     O.reset()
     O.periodic = True
     O.cell.setBox(L, L, P["clear"] + height + 4 * P["d_max"])
-    O.materials.append(FrictMat(young=P["young"], poisson=0.3, frictionAngle=math.atan(0.3), density=P["rho_s"]))
+    O.materials.append(FrictMat(young=P["young"], poisson=0.3, frictionAngle=math.atan(P["deposition_mu"]),
+                                density=P["rho_s"]))
     # floor: a square grid of fixed spheres (a Wall's infinite AABB does not fit a periodic cell); they
     # are not coupled to the fluid, which passes between and around them
     rf = 0.5 * P["d_min"]
@@ -154,6 +157,12 @@ def main():
             models = P["models"][:1]
         elif a == "--models":
             models = [(m.split(":")[0], float(m.split(":")[1]), m.split(":")[2]) for m in next(argv).split(",")]
+        elif a == "--cells":
+            P["cells_per_dmin"] = float(next(argv))
+        elif a == "--deposition-mu":
+            P["deposition_mu"] = float(next(argv))
+        elif a == "--drho":
+            P["lattice_drho"] = tuple(float(x) for x in next(argv).split(","))
         else:
             out = a
     os.makedirs(out, exist_ok=True)

@@ -498,7 +498,6 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
     prog.start_stage("%s (i_o = %.3f, n_sub %d)%s" % (name, i_o, eng.n_sub, " resumed" if resumed else ""))
     t0, w0, c0 = pr["t0"], time.time() - pr["wall"], time.process_time() - pr["cpu"]
     ma_max = pr["ma_max"]
-    samples = list(pr["samples"])
     py0 = dict(eng.timings)
     eng.coupler.reset_timings()
     last_save = time.time()
@@ -517,7 +516,6 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
-        samples = (samples + [(q, v)])[-p["steady_window"]:]
         t = O.time - t0
         steady = t >= p["stage_min_time"] and done + chunk >= ramp and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
@@ -529,7 +527,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
             eng.set_dem_step(dt)
         if save is not None and every is not None and time.time() - last_save >= every:
             save(dict(done=eng.coupler.lbm_step - step0, t0=t0, wall=time.time() - w0, cpu=time.process_time() - c0,
-                      ma_max=ma_max, samples=samples, applied=applied[0], timings=spent()))
+                      ma_max=ma_max, samples=win.samples(), applied=applied[0], timings=spent()))
             last_save = time.time()
     ov = None
     if _MPI is not None:  # --mpi: overlaps from the workers (a merge loses them), then the whole scene back on the

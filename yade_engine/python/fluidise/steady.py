@@ -23,6 +23,11 @@ class SteadyWindow:
         for n in self.names:
             self._samples[n].append(float(values[n]))
 
+    def samples(self):
+        """The window's samples, oldest first, each a tuple in the order of ``names`` (add them back to
+        a new window to continue it, e.g. after a checkpoint)."""
+        return [tuple(v) for v in zip(*(self._samples[n] for n in self.names))]
+
     def spreads(self):
         """Per quantity: (max - min) / max(|mean|, floor) over the window (None until it is full)."""
         out = {}

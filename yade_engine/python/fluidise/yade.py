@@ -451,7 +451,7 @@ def rebuild_in_id_order(O):
     :func:`restore_contacts`), the time, step count and DEM step; the collider re-finds the potential
     contacts. What it changes is where YADE's objects lie in memory: a scene grown by a deposition (or
     loaded with O.load) has its contacts in the order they were made, scattered over memory, and a 17,607-grain
-    bed, whose ~100 MB of bodies and contacts do not fit in cache, steps 1.4x faster re-made in id order
+    bed, whose ~100 MB of bodies and contacts do not fit in cache, steps 1.45-1.9x faster re-made in id order
     (measured on the reference run's dry state, see the README). The contacts' geometry is made afresh
     from the positions, as by a restore: the runs it is part of do it at the same points (each stage's start),
     so it does not break their reproducibility. Returns the number of contacts re-made. ValueError for a scene with other bodies,

@@ -22,8 +22,12 @@ Stages (each printed with progress on stderr):
      is short, said in the summary), figures (PNG) in the seed paper's form and a summary (JSON + text)
      next to the paper's values.
 --dry-from RUN_DIR starts from the dry, frictional state another run saved (RUN_DIR/checkpoint/dry.*):
-the parameters that shape it (grains, stiffness, friction, deposition) must be the same; the wet ones
-(lattice, fluid model, wet damping, stages) may differ. The convergence study uses it. The state is
+the parameters that shape it (grains, stiffness, deposition) must be the same; the wet ones (lattice,
+fluid model, wet damping, stages) may differ. The convergence study uses it. If only the friction (mu,
+mu_wall) differs, the deposition is reused and its friction stage done again: every contact back to the
+deposition's friction (deposition_mu, grains and walls) and to equilibrium, which undoes the old
+friction stage, then mu / mu_wall and to equilibrium (re-friction; saved as this run's dry state). The
+state is
 YADE's save (dry.bin.gz) or, without it, its compact copy dry.npz (fluidise.yade.save_state, a quarter
 of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside it.
 Output in DIR (default results/column-<preset>): snapshots/*.h5 (with --fields also the lattice's 3D
@@ -175,6 +179,8 @@ DRY_KEYS = ("psd_mm", "n_grains", "lateral_dmax", "rho_s", "young", "poisson", "
             "restitution", "damping", "seed", "g", "dry_tol", "dry_window", "dry_check_steps", "dry_max_time",
             "packing", "deposition_buoyancy")
 DRY_KEYS_ADDED = dict(deposition_buoyancy=False)  # keys added later: the value the older dry states had
+# The dry keys that --dry-from may change by doing the friction stage again (re-friction, read_dry_state).
+FRICTION_KEYS = ("mu", "mu_wall")
 
 
 # ---- command line -------------------------------------------------------------------------------
@@ -592,6 +598,40 @@ def dry_state(st, prog):
     st.dry.append(dry_equilibrium(st, dry, "friction mu = %.2g" % p["mu"], prog))
     dry.finish()
     st.wall_dry, st.cpu_dry = time.time() - w0, time.process_time() - c0
+    save_dry_state(st)
+
+
+def refriction(st, dry, prog):
+    """The friction stage of a loaded dry state done again with this run's mu / mu_wall (--dry-from a
+    state that differs in FRICTION_KEYS only): every contact back to the deposition's friction
+    (deposition_mu on grains and walls, as the deposition ran) to equilibrium, which releases the shear
+    forces the old friction stage had mobilised (the Mohr-Coulomb cap takes them to deposition_mu f_n at
+    the next step), then mu / mu_wall to equilibrium. Saved as this run's dry state."""
+    p = st.params
+    if _MPI is not None:
+        raise ColumnError("--dry-from with other friction (%s) is not tested with --mpi: run it without --mpi"
+                          % ", ".join(dry["friction_changed"]))
+    w0, c0 = time.time(), time.process_time()
+    serial = SerialDry(st.ids)
+    serial.set_friction(p["deposition_mu"], p["deposition_mu"])
+    release = dry_equilibrium(st, serial, "release to the deposition's mu = %.2g" % p["deposition_mu"], prog)
+    release["refriction_from"] = dict(run=os.path.abspath(dry["run_dir"]),
+                                      **{k: dry["params"].get(k) for k in FRICTION_KEYS})
+    serial.set_friction(p["mu"], p["mu_wall"])
+    st.dry = list(st.dry) + [release, dry_equilibrium(st, serial, "friction mu = %.2g, mu_wall = %.2g"
+                                                      % (p["mu"], p["mu_wall"]), prog)]
+    st.wall_dry += time.time() - w0
+    st.cpu_dry += time.process_time() - c0
+    print("[column] re-friction: the dry state of %s (%s) now has mu %.3g, mu_wall %.3g"
+          % (dry["run_dir"], ", ".join("%s %r" % (k, dry["params"].get(k)) for k in dry["friction_changed"]),
+             p["mu"], p["mu_wall"]), file=sys.stderr, flush=True)
+    save_dry_state(st)
+
+
+def save_dry_state(st):
+    """The dry state in checkpoint/dry.* (YADE's save, the compact copy, dry.json last), for --dry-from and
+    for --resume before the first stage."""
+    p = st.params
     ck = os.path.join(st.out, "checkpoint")
     os.makedirs(ck, exist_ok=True)
     scene = os.path.join(ck, "dry.bin.gz")
@@ -608,7 +648,8 @@ def dry_state(st, prog):
 
 
 def read_dry_state(st, run_dir):
-    """The metadata of the dry state another run saved; its dry parameters must equal ours."""
+    """The metadata of the dry state another run saved; its dry parameters must equal ours, but for the
+    friction (FRICTION_KEYS, listed in "friction_changed": refriction() does the friction stage again)."""
     import json
     ck = os.path.join(run_dir, "checkpoint")
     try:
@@ -619,9 +660,12 @@ def read_dry_state(st, run_dir):
     ours = json.loads(json.dumps({k: st.params.get(k, DRY_KEYS_ADDED.get(k)) for k in DRY_KEYS}))
     theirs = dict(DRY_KEYS_ADDED, **j["params"])
     diff = [k for k in DRY_KEYS if ours.get(k) != theirs.get(k)]
-    if diff:
-        raise ColumnError("--dry-from %s: its dry state has other %s" % (run_dir, ", ".join(
-            "%s (%r, here %r)" % (k, theirs.get(k), ours.get(k)) for k in diff)))
+    other = [k for k in diff if k not in FRICTION_KEYS]
+    if other:
+        raise ColumnError("--dry-from %s: its dry state has other %s (only %s may differ: their friction stage is "
+                          "done again)" % (run_dir, ", ".join("%s (%r, here %r)" % (k, theirs.get(k), ours.get(k))
+                                                             for k in other), " and ".join(FRICTION_KEYS)))
+    j["friction_changed"], j["run_dir"], j["params"] = diff, run_dir, theirs
     j["scene"] = os.path.join(ck, "dry.bin.gz")
     if not os.path.exists(j["scene"]):  # the compact DEM state (fluidise.yade.save_state) will do
         j["scene"] = os.path.join(ck, "dry.npz")
@@ -748,6 +792,8 @@ def run(a):
         os.makedirs(os.path.join(st.out, "snapshots"), exist_ok=True)
         if dry:
             load_dry_state(st, dry)
+            if dry["friction_changed"]:
+                refriction(st, dry, prog)
         else:
             dry_state(st, prog)
         eng = saturate(st, prog)

@@ -25,6 +25,11 @@ add_test(NAME column_from_packing
 # 1 - i/i_cr per layer, i_cr within 15 %), which the production walls' silo effect does not allow.
 add_test(NAME column_frictionless
          COMMAND sh -c "rm -rf '${dir}/frictionless' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --out '${dir}/frictionless' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py' '${dir}/frictionless' --frictionless")
+# --dry-from the unbroken run's dry state with frictionless walls (re-friction) against column_frictionless's
+# rest state, deposited between frictionless walls from the start.
+add_test(NAME column_refriction
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_refriction.py ${YADE_EXECUTABLE} ${script}
+                 ${dir}/unbroken ${dir}/frictionless ${dir}/refriction)
 # The report of a run still going (fluidise.column_report --partial) on the unbroken run's stages.
 add_test(NAME column_partial_report
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_partial_report.py ${dir}/unbroken ${dir}/partial)
@@ -37,11 +42,14 @@ add_test(NAME column_buoyant_deposition
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
 set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
+set_tests_properties(column_refriction PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
-                     column_frictionless column_partial_report column_overburden column_buoyant_deposition PROPERTIES
+                     column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
+                     PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)

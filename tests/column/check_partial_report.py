@@ -8,7 +8,8 @@ test run's own files (real snapshots, real analysis CLI). Reference: that run's 
    snapshot is analysed against the same hydrostatic reference, so the numbers must be identical: 1e-12
    only allows for a JSON round trip).
 2. All four stages: no longer partial, the onset is the finished report's (same stage, same i_cr to
-   1e-12). The lift-off test on the run's series: its bottom layer keeps 0.064 of sigma'0 (not lifted, no
+   1e-12); since this bed never lifts off (2b), the summary says its "onset state" is only the stage of
+   lowest stress, and with the bottom ratio set to 0.04 it names the last stage before lift-off. The lift-off test on the run's series: its bottom layer keeps 0.064 of sigma'0 (not lifted, no
    onset while partial); set to 0.04, the onset is the analysis's trend stage.
 3. A run directory without a checkpoint: exit status 2, a message naming meta.json, nothing written.
 
@@ -83,6 +84,10 @@ if sm["onset_stage"] != ref["onset_stage"]:
     bad.append("all: onset %r, the finished report's %r" % (sm["onset_stage"], ref["onset_stage"]))
 if sm["i_cr_measured"] is None or abs(sm["i_cr_measured"] - ref["i_cr_measured"]) > 1e-12:
     bad.append("all: i_cr %r, the finished report's %r" % (sm["i_cr_measured"], ref["i_cr_measured"]))
+# this bed never lifts off (2b): the finished report gives its lowest-stress stage and says it is no onset
+text = open(os.path.join(d, "partial", "summary.txt")).read()
+if sm.get("lifted_off") is not False or "NO stage lifted the bed off the floor" not in text:
+    bad.append("all: lifted_off %r; the summary does not say that no stage lifted the bed off" % sm.get("lifted_off"))
 print("all: onset %s (finished report %s), i_cr %.6f (%.6f)" % (sm["onset_stage"], ref["onset_stage"],
                                                                sm["i_cr_measured"] or float("nan"),
                                                                ref["i_cr_measured"]))
@@ -102,6 +107,9 @@ lifted["snapshots"][-1]["layers"][-1]["sigma"]["zz"] = 0.04 * sz0
 on = column_report.onset(lifted, part)
 if not column_report.lifted_off(lifted) or on["stage"] != ref_series["critical"]["bed"]["trend"]["stage"]:
     bad.append("lift-off: a bottom ratio of 0.04 not counted as lifted off (onset %r)" % on["stage"])
+sm_lifted = column_report.summary(lifted, meta, ref["paper"])
+if not sm_lifted["lifted_off"] or "the last stage before the bed lifts off" not in column_report.summary_text(sm_lifted):
+    bad.append("lift-off: the finished report of the lifted series does not name its onset state")
 print("lift-off: bottom layer %.3f -> no onset while partial; 0.04 -> onset stage %r" % (bottom[-1], on["stage"]))
 
 # 3. no checkpoint

@@ -146,7 +146,8 @@ def summary(series, meta, paper):
         stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], steady=r["steady"],
                      time_s=r["stage_time"], bed_top_m=r["bed_top"], n_sub=r.get("n_sub"),
                      wall_s=r["wall"], **_bed_state(series, k)) for k, r in enumerate(meta["rows"])],
-        partial=meta.get("partial"), i_cr_so_far=on["i_cr_so_far"],
+        partial=meta.get("partial"), i_cr_so_far=on["i_cr_so_far"], lifted_off=lifted_off(series),
+        bottom_sigma_ratio_min=min((v for v in sigma_ratio(series)[-1][1:] if v is not None), default=None),
         bed=bed, layers=layers, paper=paper, layer_plan=plan, layer_note=_plan_note(plan),
         flow=flow_curve(meta), dry=meta.get("dry"), timing=timing,
         overlap_max_d=max(r.get("overlap_max_d", 0.0) for r in rows),
@@ -209,8 +210,12 @@ def summary_text(sm):
         "%-38s %10s" % ("  counting same-layer contacts only", "%s / %s" % (
             _fmt(sm["layers"][0].get("Z_in_layer_rest")), _fmt(sm["layers"][-1].get("Z_in_layer_rest")))),
         ("(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
-         "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"])) if sm["onset_stage"]
-         else "(onset state: not reached: no stage has lifted the bed off the floor)"),
+         "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]))
+         if sm["onset_stage"] and sm.get("lifted_off", True) else
+         "(onset state: %s, i_o = %s, the stage of lowest sigma'/sigma'0: NO stage lifted the bed off the floor (the "
+         "bottom layer kept >= %.3f of its sigma'0; the lift-off test is < 0.05), so these are the values at the "
+         "highest gradient, not at an onset)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), sm["bottom_sigma_ratio_min"])
+         if sm["onset_stage"] else "(onset state: not reached: no stage has lifted the bed off the floor)"),
         "",
         "layers: " + sm["layer_note"],
     ]

@@ -13,14 +13,27 @@
 # run, never writes to it): the report (fluidise.column_report --partial, marked partial, no onset values
 # before a stage has lifted the bed off) goes to DOCS/partial, for the repository.
 #
-# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [OUT] [DOCS] > reference.log 2>&1 &
-#        (default OUT results/reference)
+# With --set KEY=VALUE (repeatable) a fresh run gets these parameters on top of the preset (a resumed run
+# keeps its own). A variant of the reference bed goes to its own OUT and DOCS, e.g. the same bed between
+# frictionless walls: --set mu_wall=0.0 results/reference-wall0 docs/reference-wall0. Since only its friction
+# differs, it starts from the same dry state and does its friction stage again (--dry-from's re-friction).
+#
+# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [--set KEY=VALUE ...] [OUT] [DOCS] \
+#          > reference.log 2>&1 &        (default OUT results/reference, DOCS docs/reference)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_dry=0
 partial=0
-if [ "${1:-}" = "--keep-dry" ]; then keep_dry=1; shift; fi
-if [ "${1:-}" = "--partial" ]; then partial=1; shift; fi
+sets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --keep-dry) keep_dry=1; shift ;;
+    --partial) partial=1; shift ;;
+    --set) [ $# -ge 2 ] || { echo "[reference] --set needs KEY=VALUE" >&2; exit 2; }; sets+=(--set "$2"); shift 2 ;;
+    --*) echo "[reference] unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
 out="${1:-$root/results/reference}"
 docs="${2:-$root/docs/reference}"
 script="$root/scripts/fluidisation_column.py"
@@ -67,10 +80,13 @@ if [ ! -f "$out/summary.json" ]; then
     yade -j2 -n -x "$script" --resume "$out"
   elif [ -f "$docs/dry/checkpoint/dry.npz" ]; then
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out" "${sets[@]}"
+  elif [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; then  # a variant: the reference bed's dry state
+    rm -rf "$out"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$root/docs/reference/dry" --out "$out" "${sets[@]}"
   else
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --out "$out"
+    yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}"
   fi
 fi
 [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true

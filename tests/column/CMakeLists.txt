@@ -30,6 +30,9 @@ add_test(NAME column_frictionless
 add_test(NAME column_refriction
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_refriction.py ${YADE_EXECUTABLE} ${script}
                  ${dir}/unbroken ${dir}/frictionless ${dir}/refriction)
+# Runs side by side (scripts/compare_columns.py) on the unbroken run's report.
+add_test(NAME column_compare
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_columns.py ${dir}/unbroken ${dir}/compare)
 # The report of a run still going (fluidise.column_report --partial) on the unbroken run's stages.
 add_test(NAME column_partial_report
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_partial_report.py ${dir}/unbroken ${dir}/partial)
@@ -40,7 +43,7 @@ add_test(NAME column_overburden
 add_test(NAME column_buoyant_deposition
          COMMAND sh -c "rm -rf '${dir}/buoyant' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set deposition_buoyancy=True --stop-after 0 --out '${dir}/buoyant' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_overburden.py' '${dir}/buoyant' --buoyant")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden PROPERTIES
+set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden column_compare PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
 set_tests_properties(column_refriction PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
@@ -49,7 +52,7 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
-                     PROPERTIES
+                     column_compare PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)

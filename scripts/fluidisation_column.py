@@ -24,9 +24,9 @@ Stages (each printed with progress on stderr):
 --dry-from RUN_DIR starts from the dry, frictional state another run saved (RUN_DIR/checkpoint/dry.*):
 the parameters that shape it (grains, stiffness, deposition) must be the same; the wet ones (lattice,
 fluid model, wet damping, stages) may differ. The convergence study uses it. If only the friction (mu,
-mu_wall) differs, the deposition is reused and its friction stage done again: every contact back to the
-deposition's friction (deposition_mu, grains and walls) and to equilibrium, which undoes the old
-friction stage, then mu / mu_wall and to equilibrium (re-friction; saved as this run's dry state). The
+mu_wall) differs, the deposition is reused and its friction stage done again: the new mu / mu_wall on
+every contact, then to equilibrium (re-friction; saved as this run's dry state; it equals a fresh run's
+dry state, since a friction stage starts from the deposition's equilibrium with no shear force). The
 state is
 YADE's save (dry.bin.gz) or, without it, its compact copy dry.npz (fluidise.yade.save_state, a quarter
 of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside it.
@@ -603,23 +603,23 @@ def dry_state(st, prog):
 
 def refriction(st, dry, prog):
     """The friction stage of a loaded dry state done again with this run's mu / mu_wall (--dry-from a
-    state that differs in FRICTION_KEYS only): every contact back to the deposition's friction
-    (deposition_mu on grains and walls, as the deposition ran) to equilibrium, which releases the shear
-    forces the old friction stage had mobilised (the Mohr-Coulomb cap takes them to deposition_mu f_n at
-    the next step), then mu / mu_wall to equilibrium. Saved as this run's dry state."""
+    state that differs in FRICTION_KEYS only): the new friction on every contact, then to equilibrium.
+    The source's own friction stage began from the deposition's equilibrium, where every shear force was
+    nil, so that friction stage hardly moved the grains; a contact the new friction cannot hold slips
+    here. What this gives is the state a fresh run would reach (tested, column_refriction: 1e-5 in
+    sigma'_zz0). Releasing the old friction first would let the deposition creep further than where its
+    own equilibrium test had stopped it, which is further from that state. Saved as this run's dry state."""
     p = st.params
     if _MPI is not None:
         raise ColumnError("--dry-from with other friction (%s) is not tested with --mpi: run it without --mpi"
                           % ", ".join(dry["friction_changed"]))
     w0, c0 = time.time(), time.process_time()
     serial = SerialDry(st.ids)
-    serial.set_friction(p["deposition_mu"], p["deposition_mu"])
-    release = dry_equilibrium(st, serial, "release to the deposition's mu = %.2g" % p["deposition_mu"], prog)
-    release["refriction_from"] = dict(run=os.path.abspath(dry["run_dir"]),
-                                      **{k: dry["params"].get(k) for k in FRICTION_KEYS})
     serial.set_friction(p["mu"], p["mu_wall"])
-    st.dry = list(st.dry) + [release, dry_equilibrium(st, serial, "friction mu = %.2g, mu_wall = %.2g"
-                                                      % (p["mu"], p["mu_wall"]), prog)]
+    again = dry_equilibrium(st, serial, "friction mu = %.2g, mu_wall = %.2g (again)" % (p["mu"], p["mu_wall"]), prog)
+    again["refriction_from"] = dict(run=os.path.abspath(dry["run_dir"]),
+                                    **{k: dry["params"].get(k) for k in FRICTION_KEYS})
+    st.dry = list(st.dry) + [again]
     st.wall_dry += time.time() - w0
     st.cpu_dry += time.process_time() - c0
     print("[column] re-friction: the dry state of %s (%s) now has mu %.3g, mu_wall %.3g"

@@ -4,10 +4,11 @@ walls, mu_wall 0.3) re-made between frictionless walls against the same column d
 frictionless walls from the start (column_frictionless).
 
 Reference: the same deposition and the same protocol (frictionless equilibrium, then mu 0.3 on the grains
-and 0 on the walls, to equilibrium), run from scratch. The release (every contact back to the
-deposition's mu = 0) re-finds the frictionless equilibrium only to the dry tolerance (unbalanced force
-< dry_tol), not to round-off, so the rest states are compared to tolerances set by that: sigma'_zz0 of
-every layer within 2 %, Z within 0.05, the bed height within 1e-3 of it (measured 0.03 %, 0.009 and 3e-5).
+and 0 on the walls, to equilibrium), run from scratch. The re-friction starts from the end of the
+unbroken run's own friction stage (mu_wall 0.3), which moved the grains a little after the deposition,
+and reaches its equilibrium only to the dry tolerance (unbalanced force < dry_tol), not to round-off, so
+the rest states are compared to tolerances set by that: sigma'_zz0 of every layer within 2 %, Z within
+0.05, the bed height within 1e-3 of it (measured 1e-5, 0 and 1.4e-7).
 What they must tell apart: the state that keeps the old friction stage (the wall friction holding the dry
 stress, the unbroken run) differs by 26-51 % in sigma'_zz0 below the top layer; the check asserts that
 the unbroken run fails it. Also: a dry state with other stiffness is refused (exit 2, the key named,
@@ -74,8 +75,8 @@ if r.returncode != 0:
 with open(os.path.join(out, "checkpoint", "dry.json")) as f:
     dry = json.load(f)
 stages = [d["stage"] for d in dry["dry"]]
-check(len(stages) == 4 and stages[2].startswith("release") and "mu_wall = 0" in stages[3]
-      and all(d["reached"] for d in dry["dry"]), "dry stages %s, all at equilibrium" % stages)
+check(len(stages) == 3 and "mu_wall = 0 (again)" in stages[2] and all(d["reached"] for d in dry["dry"]),
+      "dry stages %s, all at equilibrium" % stages)
 src = dry["dry"][2].get("refriction_from", {})
 check(src.get("mu_wall") == 0.3 and os.path.samefile(src.get("run", "/nonexistent"), unbroken)
       and dry["params"]["mu_wall"] == 0.0, "re-made from %s (mu_wall %r), now mu_wall %r"

@@ -18,17 +18,23 @@
 # frictionless walls: --set mu_wall=0.0 results/reference-wall0 docs/reference-wall0. Since only its friction
 # differs, it starts from the same dry state and does its friction stage again (--dry-from's re-friction).
 #
-# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [--set KEY=VALUE ...] [OUT] [DOCS] \
-#          > reference.log 2>&1 &        (default OUT results/reference, DOCS docs/reference)
+# --checkpoint-every SECONDS is passed on (the column script's default: 1800).
+#
+# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [--set KEY=VALUE ...]
+#          [--checkpoint-every SECONDS] [OUT] [DOCS] > reference.log 2>&1 &
+#        (default OUT results/reference, DOCS docs/reference)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_dry=0
 partial=0
 sets=()
+every=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --keep-dry) keep_dry=1; shift ;;
     --partial) partial=1; shift ;;
+    --checkpoint-every) [ $# -ge 2 ] || { echo "[reference] --checkpoint-every needs SECONDS" >&2; exit 2; }
+      every=(--checkpoint-every "$2"); shift 2 ;;
     --set) [ $# -ge 2 ] || { echo "[reference] --set needs KEY=VALUE" >&2; exit 2; }; sets+=(--set "$2"); shift 2 ;;
     --*) echo "[reference] unknown option $1" >&2; exit 2 ;;
     *) break ;;
@@ -75,18 +81,25 @@ if [ "$partial" = 1 ]; then
   echo "[reference] partial report of $out in $docs/partial" >&2
   exit 0
 fi
+# YADE imports the package from build/python, a copy cmake makes of yade_engine/python: a stale copy
+# would run old code beside the new script (it once stopped a run at its first mid-stage checkpoint)
+if ! diff -rq -x __pycache__ -x "*.so" "$root/yade_engine/python/fluidise" "$root/build/python/fluidise" > /dev/null; then
+  echo "[reference] build/python/fluidise differs from yade_engine/python/fluidise: run 'cmake $root/build'" \
+       "(or scripts/setup.sh) first" >&2
+  exit 2
+fi
 if [ ! -f "$out/summary.json" ]; then
   if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/dry.json" ]; then
-    yade -j2 -n -x "$script" --resume "$out"
+    yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
   elif [ -f "$docs/dry/checkpoint/dry.npz" ]; then
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out" "${sets[@]}"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out" "${sets[@]}" "${every[@]}"
   elif [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; then  # a variant: the reference bed's dry state
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$root/docs/reference/dry" --out "$out" "${sets[@]}"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$root/docs/reference/dry" --out "$out" "${sets[@]}" "${every[@]}"
   else
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}"
+    yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}" "${every[@]}"
   fi
 fi
 [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true

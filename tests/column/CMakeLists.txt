@@ -55,6 +55,11 @@ set_tests_properties(column_run column_resume_run column_physics column_resume_c
                      column_compare PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
+# scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).
+add_test(NAME column_reference_run_guard
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_run_guard.sh ${PROJECT_SOURCE_DIR} ${dir}/guard)
+set_tests_properties(column_reference_run_guard PROPERTIES LABELS "column")
+
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)
 set_tests_properties(column_psd PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
 

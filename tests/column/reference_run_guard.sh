@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# scripts/reference_run.sh refuses to start a run when build/python's copy of the package differs from
+# yade_engine/python (a stale copy once stopped the reference run 31 min into a stage): exit 2, a message
+# naming both, nothing of the run written; with the same package it goes on. Run on a scratch tree holding a copy of the script, so that no
+# real run can start; bad options are refused the same way.
+# usage: bash tests/column/reference_run_guard.sh SOURCE_DIR SCRATCH_DIR
+set -u
+src="$1"
+tmp="$2"
+rm -rf "$tmp"
+mkdir -p "$tmp/scripts" "$tmp/yade_engine/python/fluidise" "$tmp/build/python/fluidise/__pycache__"
+cp "$src/scripts/reference_run.sh" "$tmp/scripts/"
+echo "new = 1" > "$tmp/yade_engine/python/fluidise/steady.py"
+echo "old = 1" > "$tmp/build/python/fluidise/steady.py"
+touch "$tmp/build/python/fluidise/_fluidise.so" "$tmp/build/python/fluidise/__pycache__/steady.pyc"
+fail=0
+err="$(bash "$tmp/scripts/reference_run.sh" "$tmp/out" "$tmp/docs" 2>&1)"; rc=$?
+if [ $rc -ne 2 ] || ! grep -q "build/python/fluidise differs from yade_engine/python/fluidise" <<< "$err" \
+   || [ -e "$tmp/out" ] || [ -e "$tmp/docs" ]; then
+  echo "FAIL stale copy: exit $rc, $err"; fail=1
+else
+  echo "ok   stale copy refused: $err"
+fi
+# the same package in both (compiled module and caches aside): the guard lets it through; a finished run
+# (summary.json in OUT) is then only copied to DOCS
+echo "new = 1" > "$tmp/build/python/fluidise/steady.py"
+mkdir -p "$tmp/out/figures"
+for f in summary.txt summary.json stages.csv layers.csv figures/a.png; do echo x > "$tmp/out/$f"; done
+err="$(bash "$tmp/scripts/reference_run.sh" "$tmp/out" "$tmp/docs" 2>&1)"; rc=$?
+if [ $rc -ne 0 ] || [ ! -f "$tmp/docs/summary.json" ] || [ ! -f "$tmp/docs/figures/a.png" ]; then
+  echo "FAIL same package: exit $rc, $err"; fail=1
+else
+  echo "ok   same package: the finished run's report copied ($err)"
+fi
+for args in "--bogus" "--set" "--checkpoint-every"; do
+  err="$(bash "$tmp/scripts/reference_run.sh" $args 2>&1)"; rc=$?
+  if [ $rc -ne 2 ] || ! grep -q "\[reference\]" <<< "$err"; then
+    echo "FAIL $args: exit $rc, $err"; fail=1
+  else
+    echo "ok   $args refused: $err"
+  fi
+done
+exit $fail

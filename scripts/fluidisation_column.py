@@ -27,9 +27,8 @@ fluid model, wet damping, stages) may differ. The convergence study uses it. If 
 mu_wall) differs, the deposition is reused and its friction stage done again: the new mu / mu_wall on
 every contact, then to equilibrium (re-friction; saved as this run's dry state; it equals a fresh run's
 dry state, since a friction stage starts from the deposition's equilibrium with no shear force). The
-state is
-YADE's save (dry.bin.gz) or, without it, its compact copy dry.npz (fluidise.yade.save_state, a quarter
-of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside it.
+state is YADE's save (dry.bin.gz) or, without it, its compact copy dry.npz (fluidise.yade.save_state, a
+quarter of the size: the same hydrostatic stage to 1e-17 m), which a run writes beside it.
 Output in DIR (default results/column-<preset>): snapshots/*.h5 (with --fields also the lattice's 3D
 fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chains at rest, at onset and
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid

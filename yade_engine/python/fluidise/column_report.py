@@ -213,8 +213,8 @@ def summary_text(sm):
          "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]))
          if sm["onset_stage"] and sm.get("lifted_off", True) else
          "(onset state: %s, i_o = %s, the stage of lowest sigma'/sigma'0: NO stage lifted the bed off the floor (the "
-         "bottom layer kept >= %.3f of its sigma'0; the lift-off test is < 0.05), so these are the values at the "
-         "highest gradient, not at an onset)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), sm["bottom_sigma_ratio_min"])
+         "bottom layer kept >= %.3f of its sigma'0; the lift-off test is < 0.05), so these are that stage's values, "
+         "not an onset's)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), sm["bottom_sigma_ratio_min"])
          if sm["onset_stage"] else "(onset state: not reached: no stage has lifted the bed off the floor)"),
         "",
         "layers: " + sm["layer_note"],

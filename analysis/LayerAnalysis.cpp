@@ -2,6 +2,7 @@
 #include "LayerAnalysis.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -61,6 +62,46 @@ void LayerAnalysis::setReference(const snapshot::Snapshot& ref) { ref_ = std::ma
 const LayerBounds& LayerAnalysis::referenceBounds() const {
     if (!ref_) throw std::logic_error("LayerAnalysis: no reference");
     return ref_->bins.bounds();
+}
+
+void LayerAnalysis::checkLayers(const SnapshotRow& row) const {
+    const auto& L = params_.layers;
+    auto axisName = [](int a) { return std::string(1, static_cast<char>('x' + a)); };
+    if (row.axis != L.axis)
+        throw std::invalid_argument("layered along " + axisName(row.axis) + ", not along " + axisName(L.axis));
+    const int n = L.layers;
+    if (row.layers.size() != static_cast<std::size_t>(n))
+        throw std::invalid_argument(std::to_string(row.layers.size()) + " layers, not " + std::to_string(n));
+    std::optional<LayerBounds> B;
+    std::string whose = "the reference's";
+    if (ref_) {
+        B = ref_->bins.bounds();
+    } else if (L.floor && L.top) { // the bounds LayerBinning::boundsFor gives for any snapshot
+        whose = "those of the given floor and top";
+        B.emplace();
+        B->axis = L.axis;
+        B->n = n;
+        B->floor = *L.floor;
+        B->lo = *L.floor + L.excludeBottom;
+        B->hi = *L.top;
+    }
+    // rows written by LayerTable::writeJson hold shortest round-trip doubles and match exactly; the
+    // tolerance only forgives a file whose numbers were rewritten with fewer digits
+    const double tol = B ? 1e-9 * std::abs(B->hi - B->lo) : 0.0;
+    std::ostringstream m;
+    m.precision(12);
+    for (int g = 0; g <= n; ++g) {
+        const LayerRow& r = g < n ? row.layers[g] : row.bed;
+        const std::string name = g < n ? "layer " + std::to_string(g + 1) : "bed";
+        if (g < n && r.layer != g + 1)
+            throw std::invalid_argument(name + ": numbered " + std::to_string(r.layer));
+        if (!B) continue;
+        const double lo = g < n ? B->zMin(g + 1) : B->lo, hi = g < n ? B->zMax(g + 1) : B->hi;
+        if (std::abs(r.zMin - lo) <= tol && std::abs(r.zMax - hi) <= tol) continue;
+        m << name << ": bounds [" << r.zMin << ", " << r.zMax << "] m, not " << whose << " [" << lo << ", " << hi
+          << "] m";
+        throw std::invalid_argument(m.str());
+    }
 }
 
 SnapshotRow LayerAnalysis::compute(const snapshot::Snapshot& snap, const std::string& file) const {

@@ -48,6 +48,11 @@ public:
 
     //! Analyses one snapshot. Throws std::invalid_argument on inconsistent input (message says what).
     SnapshotRow compute(const snapshot::Snapshot& snap, const std::string& file) const;
+    //! Checks that \p row (e.g. read back with LayerTable::readJson) has the layers compute() gives:
+    //! the same axis, layer count and numbering, and, when the bounds do not depend on the snapshot
+    //! (a reference, or floor and top both given), the same bounds within 1e-9 of the bed height.
+    //! Throws std::invalid_argument naming the layer and both values.
+    void checkLayers(const SnapshotRow& row) const;
 
 private:
     struct Reference;

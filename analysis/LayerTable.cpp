@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "LayerTable.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -135,6 +138,134 @@ std::vector<Column> allColumns() {
             {"i_hyd", f(&LayerRow::iHyd)}};
 }
 
+//! Reads writeJson's document back; every error names the source, the place in the document
+//! (e.g. "snapshots[2].layers[0].z_min") and what is wrong.
+class JsonReader {
+public:
+    explicit JsonReader(const std::string& source) : source_(source) {}
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw std::invalid_argument(source_ + ": " + (where.empty() ? "" : where + ": ") + what);
+    }
+    const Json& need(const Json& obj, const std::string& where, const char* key) const {
+        const auto it = obj.find(key);
+        if (it == obj.end()) fail(where, std::string("missing key \"") + key + "\"");
+        return *it;
+    }
+    void expect(bool ok, const Json& v, const std::string& where, const char* what) const {
+        if (!ok) fail(where, std::string("expected ") + what + ", got " + v.type_name());
+    }
+    const Json& object(const Json& v, const std::string& where) const {
+        expect(v.is_object(), v, where, "an object");
+        return v;
+    }
+    const Json& array(const Json& v, const std::string& where) const {
+        expect(v.is_array(), v, where, "an array");
+        return v;
+    }
+    //! A number; null is NaN (number() writes NaN and infinities as null).
+    double real(const Json& v, const std::string& where) const {
+        if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+        expect(v.is_number(), v, where, "a number or null");
+        return v.get<double>();
+    }
+    std::size_t count(const Json& v, const std::string& where) const {
+        expect(v.is_number_unsigned(), v, where, "a non-negative integer");
+        return v.get<std::size_t>();
+    }
+    std::string string(const Json& v, const std::string& where) const {
+        expect(v.is_string(), v, where, "a string");
+        return v.get<std::string>();
+    }
+    double real(const Json& obj, const std::string& where, const char* key) const {
+        return real(need(obj, where, key), where + "." + key);
+    }
+    std::size_t count(const Json& obj, const std::string& where, const char* key) const {
+        return count(need(obj, where, key), where + "." + key);
+    }
+    void optional(const Json& obj, const std::string& where, const char* key, std::optional<double>& out) const {
+        if (obj.contains(key)) out = real(obj, where, key);
+    }
+
+    //! The inverse of rowJson.
+    LayerRow row(const Json& j, const std::string& where, bool isBed) const {
+        object(j, where);
+        LayerRow r;
+        if (!isBed) {
+            const std::size_t layer = count(j, where, "layer");
+            if (layer < 1 || layer > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+                fail(where + ".layer", "layer number " + std::to_string(layer) + " out of range");
+            r.layer = static_cast<int>(layer);
+        }
+        r.zMin = real(j, where, "z_min");
+        r.zMax = real(j, where, "z_max");
+        r.Np = count(j, where, "N_p");
+        optional(j, where, "d_max", r.dMax);
+        optional(j, where, "N_c", r.Nc);
+        optional(j, where, "Z", r.Z);
+        optional(j, where, "Z_d50", r.Zd50);
+        optional(j, where, "Z_d85", r.Zd85);
+        optional(j, where, "Z50", r.Z50);
+        optional(j, where, "Z_in_layer", r.ZinLayer);
+        if (j.contains("Z_cdf")) {
+            const std::string w = where + ".Z_cdf";
+            r.Zcdf.emplace();
+            for (const auto& v : array(j["Z_cdf"], w)) r.Zcdf->push_back(real(v, w + "[]"));
+        }
+        optional(j, where, "Ms", r.Ms);
+        optional(j, where, "Sc", r.Sc);
+        static const char* const slidingKeys[] = {"Si_mean",   "Si_max",  "N_strong", "N_weak",
+                                                  "Sc_strong", "Sc_weak", "Si_hist"};
+        if (std::any_of(std::begin(slidingKeys), std::end(slidingKeys), [&](const char* k) { return j.contains(k); })) {
+            SlidingRow s; // written together: all seven keys or none
+            s.SiMean = real(j, where, "Si_mean");
+            s.SiMax = real(j, where, "Si_max");
+            s.strong = count(j, where, "N_strong");
+            s.weak = count(j, where, "N_weak");
+            s.ScStrong = real(j, where, "Sc_strong");
+            s.ScWeak = real(j, where, "Sc_weak");
+            const std::string w = where + ".Si_hist";
+            for (const auto& v : array(need(j, where, "Si_hist"), w)) s.histogram.push_back(count(v, w + "[]"));
+            r.sliding = std::move(s);
+        }
+        optional(j, where, "R", r.R);
+        optional(j, where, "B_R", r.BR);
+        if (j.contains("sigma")) {
+            const std::string w = where + ".sigma";
+            const Json& s = object(j["sigma"], w);
+            r.sigma = std::array<double, 6>{real(s, w, "xx"), real(s, w, "yy"), real(s, w, "zz"),
+                                            real(s, w, "xy"), real(s, w, "xz"), real(s, w, "yz")};
+        }
+        optional(j, where, "K", r.K);
+        optional(j, where, "e", r.e);
+        optional(j, where, "i_hyd", r.iHyd);
+        return r;
+    }
+
+    SnapshotRow snapshot(const Json& j, const std::string& where) const {
+        object(j, where);
+        SnapshotRow s;
+        s.file = string(need(j, where, "file"), where + ".file");
+        s.time = real(j, where, "time");
+        const std::string axis = string(need(j, where, "axis"), where + ".axis");
+        if (axis != "x" && axis != "y" && axis != "z") fail(where + ".axis", "'" + axis + "' is not x, y or z");
+        s.axis = axis[0] - 'x';
+        const Json& bed = need(j, where, "bed");
+        s.bed = row(bed, where + ".bed", true);
+        optional(bed, where + ".bed", "d50", s.d50);
+        optional(bed, where + ".bed", "d85", s.d85);
+        optional(bed, where + ".bed", "S2", s.S2);
+        const std::string wl = where + ".layers";
+        const Json& layers = array(need(j, where, "layers"), wl);
+        for (std::size_t k = 0; k < layers.size(); ++k)
+            s.layers.push_back(row(layers[k], wl + "[" + std::to_string(k) + "]", false));
+        return s;
+    }
+
+private:
+    const std::string& source_;
+};
+
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string q = "\"";
@@ -210,6 +341,28 @@ void LayerTable::writeJson(std::ostream& os) const {
         root["critical"] = std::move(c);
     }
     os << root.dump(2) << '\n';
+}
+
+LayerTable LayerTable::readJson(std::istream& is, const std::string& sourceName) {
+    const JsonReader in(sourceName);
+    Json root;
+    try {
+        root = Json::parse(is);
+    } catch (const Json::exception& e) { // parse_error, or out_of_range for a number beyond double
+        const std::string what = e.what(); // "[json.exception.parse_error.101] parse error at ..."
+        const auto tag = what.find("] ");
+        throw std::invalid_argument(sourceName + ": not JSON (" + (tag == std::string::npos ? what : what.substr(tag + 2)) +
+                                    ")");
+    }
+    in.object(root, "");
+    const Json& schema = in.need(root, "", "schema");
+    if (!schema.is_number_unsigned() || schema.get<std::size_t>() != 1)
+        in.fail("schema", schema.dump() + " is not supported (expected 1)");
+    LayerTable t;
+    const Json& snaps = in.array(in.need(root, "", "snapshots"), "snapshots");
+    for (std::size_t k = 0; k < snaps.size(); ++k)
+        t.snapshots.push_back(in.snapshot(snaps[k], "snapshots[" + std::to_string(k) + "]"));
+    return t;
 }
 
 } // namespace analysis

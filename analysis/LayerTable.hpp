@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 /*! \file LayerTable.hpp
     \brief The result table of `fluidise analyse`: one row per (snapshot, layer) plus a whole-bed row,
-    with its CSV and JSON writers (keys documented in analysis/README.md). */
+    with its CSV and JSON writers and the JSON reader (keys documented in analysis/README.md). */
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <istream>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -56,6 +57,11 @@ struct LayerTable {
     void writeCsv(std::ostream& os) const;
     //! JSON: {"schema": 1, "snapshots": [...], "critical": {...}}; NaN and infinite values are null.
     void writeJson(std::ostream& os) const;
+    //! The inverse of writeJson for the snapshot rows: absent keys give empty optionals, null gives
+    //! NaN. "critical" is not read (it is derived from the rows: recompute it with CriticalOnset).
+    //! Throws std::invalid_argument naming \p sourceName, the place in the document and what is wrong
+    //! (not JSON, schema other than 1, a missing required key, a value of the wrong type).
+    static LayerTable readJson(std::istream& is, const std::string& sourceName);
 };
 
 } // namespace analysis

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
-// `fluidise analyse SNAPSHOT... [options]`: the per-layer table of a snapshot series.
+// `fluidise analyse SNAPSHOT... [options]`: the per-layer table of a snapshot series (rows of
+// snapshots analysed before may come from that run's JSON, --prior).
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -35,7 +39,12 @@ po::options_description analyseOptions() {
         ("metrics", po::value<std::string>(), "comma list of z,ms,si,r,br,stress,void,ihyd (default: all the inputs allow)")
         ("format", po::value<std::string>(), "csv or json (default: json if -o ends in .json, else csv)")
         ("output,o", po::value<std::string>(), "output file (written atomically; default stdout)")
-        ("critical", "onset per layer: where R falls through 1, Ms through 0.75, sigma'/sigma'0 below 0.05 (JSON)");
+        ("critical", "onset per layer: where R falls through 1, Ms through 0.75, sigma'/sigma'0 below 0.05 (JSON)")
+        ("prior", po::value<std::string>(),
+         "JSON of an earlier `analyse --format json`: a SNAPSHOT equal to the \"file\" of one of its rows takes "
+         "that row instead of being read (the file may be gone). The row's axis, layer count and (with "
+         "--reference or both --z-range values) bounds must match; --metrics, --slide-tol and --hist-bins "
+         "must be those it was made with (not checked)");
     return d;
 }
 
@@ -58,6 +67,19 @@ std::string thinSlabWarning(const analysis::SnapshotRow& row) {
       << " mm thick, thinner than 2 d_max = " << 2 * worst * 1e3 << " mm of their grains (d_max " << worst * 1e3
       << " mm; the REV rule of Haq et al. 2023, section 3.2: use fewer --layers or --exclude-bottom)";
     return m.str();
+}
+
+//! The rows of a JSON written by `analyse --format json`, by their "file" (the first row of each).
+std::map<std::string, analysis::SnapshotRow> loadPrior(const std::string& path) {
+    std::ifstream is(path, std::ios::binary);
+    if (!is) throw InputError(path + ": cannot open: " + std::strerror(errno));
+    std::map<std::string, analysis::SnapshotRow> rows;
+    try {
+        for (auto& row : analysis::LayerTable::readJson(is, path).snapshots) rows.emplace(row.file, std::move(row));
+    } catch (const std::invalid_argument& e) {
+        throw InputError(e.what());
+    }
+    return rows;
 }
 
 snapshot::Snapshot load(const std::string& path) {
@@ -107,6 +129,10 @@ int runAnalyse(int argc, char** argv) {
             throw UsageError(e.what());
         }
 
+        std::map<std::string, analysis::SnapshotRow> prior;
+        const std::string priorFile = vm.count("prior") ? vm["prior"].as<std::string>() : "";
+        if (vm.count("prior")) prior = loadPrior(priorFile);
+
         std::optional<snapshot::Snapshot> ref;
         std::optional<analysis::SnapshotRow> refRow;
         if (vm.count("reference")) {
@@ -131,15 +157,24 @@ int runAnalyse(int argc, char** argv) {
         std::string lastWarning;
         int repeated = 0;
         for (const auto& f : files) {
-            const auto snap = load(f);
-            if (explicitMetrics && p.metrics.ihyd && !snap.fluid)
-                std::cerr << "fluidise analyse: note: " << f << " has no /fluid; i_hyd omitted\n";
-            if (explicitMetrics && p.metrics.ihyd && snap.fluid && p.layers.axis != 2)
-                std::cerr << "fluidise analyse: note: i_hyd needs --axis z; omitted\n";
-            try {
-                table.snapshots.push_back(la->compute(snap, f));
-            } catch (const std::invalid_argument& e) {
-                throw InputError(f + ": " + e.what());
+            if (const auto it = prior.find(f); it != prior.end()) {
+                try {
+                    la->checkLayers(it->second);
+                } catch (const std::invalid_argument& e) {
+                    throw InputError(priorFile + ": snapshot " + f + ": " + e.what());
+                }
+                table.snapshots.push_back(it->second);
+            } else {
+                const auto snap = load(f);
+                if (explicitMetrics && p.metrics.ihyd && !snap.fluid)
+                    std::cerr << "fluidise analyse: note: " << f << " has no /fluid; i_hyd omitted\n";
+                if (explicitMetrics && p.metrics.ihyd && snap.fluid && p.layers.axis != 2)
+                    std::cerr << "fluidise analyse: note: i_hyd needs --axis z; omitted\n";
+                try {
+                    table.snapshots.push_back(la->compute(snap, f));
+                } catch (const std::invalid_argument& e) {
+                    throw InputError(f + ": " + e.what());
+                }
             }
             const std::string w = thinSlabWarning(table.snapshots.back());
             if (!w.empty() && w == lastWarning) ++repeated;

@@ -11,7 +11,7 @@ fluidise_add_gtest(analysis_tests
 if(TARGET fluidise)
   # the built executable: exit codes, messages, outputs
   fluidise_add_gtest(analysis_cli_tests
-    SOURCES CliTest.cpp
+    SOURCES CliTest.cpp PriorCliTest.cpp
     LIBS snapshot nlohmann_json::nlohmann_json
     LABELS "unit;analysis")
   target_compile_definitions(analysis_cli_tests PRIVATE FLUIDISE_EXE="$<TARGET_FILE:fluidise>")

@@ -34,7 +34,9 @@ fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chai
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
 state of the last completed stage, and of a stage in progress every --checkpoint-every s of wall time,
 default 1800, not with --mpi; --resume DIR continues a killed run from there with the same results to
-round-off).
+round-off; and the compact state of the last completed stage, stage.json + stage_KK.npz, the grains and
+contacts only: --resume falls back to it when the full checkpoint is gone or older, re-making the fluid
+with the grains held, and gives the next stage to within its steady tolerance, tested).
 --mpi (under mpiexec, N >= 2 ranks): the DEM of every stage (deposition, friction, coupled stages) runs on
 YADE's MPI engine (yade.mpy) over the N - 1 worker ranks, the lattice, snapshots, checkpoints and the
 analysis on rank 0 (fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI
@@ -53,6 +55,7 @@ The lattice is periodic along z: fluid leaving the top re-enters through the ple
 import inspect
 import math
 import os
+import re
 import shutil
 import sys
 import time
@@ -142,6 +145,7 @@ P = dict(
     #                         snapshot (--fields; ParaView through fluidise export; ~5-10 B per cell compressed)
 )
 
+SPIN_UP_TOL = 0.1  # the fluid spin-up of a compact resume is steady at this fraction of steady_tol (spin_up)
 CHECKPOINT_EVERY = 1800.0  # wall time [s] between checkpoints of a stage in progress (--checkpoint-every)
 
 PRESETS = {
@@ -675,9 +679,10 @@ def read_dry_state(st, run_dir):
 
 def resumable_from_dry(run_dir):
     """A run killed after its dry state (checkpoint/dry.json with its parameters) and before its first
-    completed checkpoint (checkpoint/meta.json)."""
+    completed checkpoint (checkpoint/meta.json, or its compact stage state stage.json)."""
     ck = os.path.join(run_dir, "checkpoint")
-    return not os.path.exists(os.path.join(ck, "meta.json")) and os.path.exists(os.path.join(ck, "dry.json"))
+    return not any(os.path.exists(os.path.join(ck, n)) for n in ("meta.json", "stage.json")) \
+        and os.path.exists(os.path.join(ck, "dry.json"))
 
 
 def run_params_of(run_dir):
@@ -760,6 +765,109 @@ def checkpoint(st, eng):
     st.save_checkpoint(O.save, eng.coupler.state())
 
 
+def save_stage_state(st):
+    """The compact state of the stage just completed: checkpoint/stage_KK.npz (the grains and contacts,
+    fluidise.yade.save_state: ~300 B per grain where the full checkpoint needs ~150 B per lattice cell
+    for the fluid's populations) and checkpoint/stage.json (the run's metadata, written last: it names the
+    npz and is the commit point). It is what a run carries across machines (scripts/reference_run.sh
+    --carry): --resume re-makes the fluid of a completed, steady stage from the grains (restore_compact)."""
+    ck = os.path.join(st.out, "checkpoint")
+    name = "stage_%02d.npz" % st.completed
+    fy.save_state(O, st.ids, os.path.join(ck, name))
+    write_json(os.path.join(ck, "stage.json"), dict(st.to_json(), stage_state=name))
+    for other in os.listdir(ck):
+        if re.fullmatch(r"stage_\d+\.npz", other) and other != name:
+            os.remove(os.path.join(ck, other))
+
+
+def restore_compact(st, state_path):
+    """The scene of a completed stage from its compact state (save_stage_state): the column rebuilt around
+    the saved grains and contacts (the walls, then the top sieve where saturate() put it, so every body
+    gets its saved id), the wet engines, and the fluid re-made by spin_up()."""
+    p, geo = st.params, st.geometry
+    try:
+        state = fy.load_state(state_path)
+        build_scene(st, lambda material: fy.restore_grains(O, state, material))
+        fy.set_friction(O, st.ids, p["mu"], p["mu_wall"])
+        O.bodies.append(utils.wall((0, 0, geo.z_sieve), axis=2, sense=-1, material=O.materials[1]))
+        engines(p, p["damping_wet"])
+        fy.restore_contacts(O, state)
+    except ValueError as e:
+        raise ColumnError("--resume: %s" % e)
+    if list(state["ids"]) != list(st.ids):
+        raise ColumnError("--resume: %s holds other grains than the run's metadata" % state_path)
+    eng = make_engine(st, st.dt_dem)
+    st.spin_ups.append(spin_up(st, eng))
+    print("[column] resumed %s after stage %d (%s) from its compact state at t = %.4g s"
+          % (st.out, st.completed, st.rows[-1].stage, O.time), file=sys.stderr, flush=True)
+    return eng
+
+
+def spin_up(st, eng):
+    """The fluid of the last completed stage re-made with the grains held where they are: from rest, the
+    stage's seepage raised along the stage ramp, then held until the discharge is steady (the stage's own
+    test: steady_window samples within steady_tol) or for stage_max_time. A completed stage ended steady,
+    and the steady flow through a fixed packing is set by the packing and the forcing alone; the fluid's
+    transients decay within the ramp, much faster than the grains move (checked: column_compact_resume).
+    Returns its record (LBM steps, the discharge it reached against the stage's, steady)."""
+    p, row = st.params, st.rows[-1]
+    chunk, ramp = sampling(p, eng.dt_lbm)
+    head = None if st.completed == 0 else st.rows[0].bed_top  # as coupled_stage() had it
+    pos, vel, ang = eng.gather()
+    win = SteadyWindow(["q"], p["steady_window"], SPIN_UP_TOL * p["steady_tol"], [SPIN_UP_TOL * p["q_floor"]])
+    prog = Progress(every=5.0)
+    prog.start_stage("fluid spin-up after %s (grains held)" % row.stage)
+    done, w0 = 0, time.time()
+    n_max = int(round(p["stage_max_time"] / eng.dt_lbm))
+    while True:
+        frac = min(1.0, (done + 0.5 * chunk) / ramp) if ramp > 0 else 1.0
+        g = row.gradient * 0.5 * (1 - math.cos(math.pi * frac))
+        if g != 0:
+            eng.set_seepage(g, 0.0, None, head_height=head)
+        else:
+            eng.set_seepage(0.0, 0.0, 0.0)
+        eng.coupler.step(pos, vel, ang, eng.radius, chunk)
+        done += chunk
+        q = mean_discharge(eng)
+        win.add(q=q)
+        steady = done >= ramp and win.steady()
+        prog.update(O.iter, O.time, done=done, total=n_max, extra="q=%.4g m/s (the stage ended at %.4g)" % (q, row.q))
+        if steady or done >= n_max:
+            break
+    rec = dict(after=row.stage, lbm_steps=done, q=q, q_stage=row.q, steady=bool(steady), wall=time.time() - w0)
+    print("[column] fluid spin-up after %s: %s after %d LBM steps (%.0f s), q %.5g m/s against the stage's %.5g"
+          % (row.stage, "steady" if steady else "NOT steady", done, rec["wall"], q, row.q), file=sys.stderr, flush=True)
+    if not steady:
+        raise ColumnError("--resume: the fluid of %s did not become steady in %d LBM steps with the grains held; "
+                          "resume from a full checkpoint" % (row.stage, done))
+    return rec
+
+
+def compact_state_of(run_dir):
+    """The compact stage state to resume from (checkpoint/stage.json naming its npz), when the run's full
+    checkpoint (meta.json with its scene and fluid files) is not there or is older than it (a run carried
+    over without its fluid, scripts/reference_run.sh --carry); None to resume from the full checkpoint."""
+    import json
+    ck = os.path.join(run_dir, "checkpoint")
+    try:
+        with open(os.path.join(ck, "stage.json")) as f:
+            j = json.load(f)
+        compact = (j["completed"], os.path.join(ck, j["stage_state"]))
+    except (OSError, ValueError, KeyError):
+        return None
+    try:
+        with open(os.path.join(ck, "meta.json")) as f:
+            m = json.load(f)
+        full = all(os.path.exists(os.path.join(ck, n)) for n in m["checkpoint_files"].values())
+        if full and (m["completed"], 1 if m.get("in_stage") else 0) >= (compact[0], 0):
+            return None
+    except (OSError, ValueError, KeyError):
+        pass
+    if not os.path.exists(compact[1]):
+        raise ColumnError("--resume %s: stage.json names %s, which is missing" % (run_dir, compact[1]))
+    return compact[1]
+
+
 def run(a):
     prog = Progress(every=5.0)
     resume_dry = bool(a["resume"]) and resumable_from_dry(a["resume"])
@@ -769,8 +877,13 @@ def run(a):
         print("[column] --resume %s: no completed stage yet; continuing from its dry state" % a["out"],
               file=sys.stderr, flush=True)
     if a["resume"]:
-        st = ColumnState.resume(a["resume"])
-        eng = restore(st)
+        compact = compact_state_of(a["resume"])
+        if compact:
+            st = ColumnState.resume(a["resume"], "stage.json")
+            eng = restore_compact(st, compact)
+        else:
+            st = ColumnState.resume(a["resume"])
+            eng = restore(st)
     else:
         p = run_params_of(a["out"]) if resume_dry else build_params(a)
         st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
@@ -797,6 +910,8 @@ def run(a):
             dry_state(st, prog)
         eng = saturate(st, prog)
         checkpoint(st, eng)
+        if _MPI is None:
+            save_stage_state(st)
     stop_after = a.get("stop_after")
     for k in range(st.completed + 1, len(st.params["stages"]) + 1):
         if stop_after is not None and st.completed >= stop_after:
@@ -823,6 +938,8 @@ def run(a):
         st.snapshots.append(snapshot(st, eng, k, "stage%d" % k))
         st.completed, st.in_stage = k, None
         checkpoint(st, eng)
+        if _MPI is None:
+            save_stage_state(st)
     if st.completed < len(st.params["stages"]):
         print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)
         return 0

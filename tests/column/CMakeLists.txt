@@ -30,6 +30,11 @@ add_test(NAME column_frictionless
 add_test(NAME column_refriction
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_refriction.py ${YADE_EXECUTABLE} ${script}
                  ${dir}/unbroken ${dir}/frictionless ${dir}/refriction)
+# --resume from a completed stage's compact state alone (no YADE save, no fluid: the fluid re-made with the
+# grains held) against --resume from its full checkpoint.
+add_test(NAME column_compact_resume
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compact_resume.py ${YADE_EXECUTABLE} ${script}
+                 ${dir}/unbroken ${dir}/compact-resume)
 # Runs side by side (scripts/compare_columns.py) on the unbroken run's report.
 add_test(NAME column_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_columns.py ${dir}/unbroken ${dir}/compare)
@@ -43,7 +48,8 @@ add_test(NAME column_overburden
 add_test(NAME column_buoyant_deposition
          COMMAND sh -c "rm -rf '${dir}/buoyant' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set deposition_buoyancy=True --stop-after 0 --out '${dir}/buoyant' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_overburden.py' '${dir}/buoyant' --buoyant")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden column_compare PROPERTIES
+set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden column_compare
+                     column_compact_resume PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
 set_tests_properties(column_refriction PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
@@ -52,7 +58,7 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
-                     column_compare PROPERTIES
+                     column_compare column_compact_resume PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 # scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).

@@ -265,14 +265,17 @@ class ColumnState:
     checkpoint_files: dict = field(default_factory=lambda: dict(scene="scene.bin.gz", fluid="fluid.npy"))
     saves: int = 0                                 # checkpoints written (names the files)
     in_stage: dict = None                          # a stage in progress (its progress), None at a stage's end
+    spin_ups: list = field(default_factory=list)   # fluid re-made after a resume from a compact stage state
 
     @classmethod
     def fresh(cls, params, out):
         return cls(params=params, out=out, geometry=Geometry.of(params))
 
     @classmethod
-    def resume(cls, out):
-        path = os.path.join(out, "checkpoint", "meta.json")
+    def resume(cls, out, name="meta.json"):
+        """The state of a run from its checkpoint/meta.json (the full checkpoint) or, with name
+        "stage.json", from the metadata of its compact stage state."""
+        path = os.path.join(out, "checkpoint", name)
         if not os.path.exists(path):
             raise ColumnError("--resume %s: no completed checkpoint (%s is missing)" % (out, path))
         try:
@@ -285,7 +288,7 @@ class ColumnState:
                        snapshots=j["snapshots"], completed=j["completed"], wall_dry=j.get("wall_dry", 0.0),
                        cpu_dry=j.get("cpu_dry", 0.0),
                        checkpoint_files=j.get("checkpoint_files", dict(scene="scene.bin.gz", fluid="fluid.npy")),
-                       saves=j.get("saves", 0), in_stage=j.get("in_stage"))
+                       saves=j.get("saves", 0), in_stage=j.get("in_stage"), spin_ups=j.get("spin_ups", []))
         except (ValueError, KeyError, TypeError) as e:
             raise ColumnError("--resume %s: %s is not a checkpoint of this version (%s)" % (out, path, e))
 
@@ -308,7 +311,7 @@ class ColumnState:
                     dt_dem=self.dt_dem, dry=self.dry, bed=bed, rows=[asdict(r) for r in self.rows],
                     snapshots=self.snapshots, completed=self.completed, wall_dry=self.wall_dry,
                     cpu_dry=self.cpu_dry, checkpoint_files=self.checkpoint_files, saves=self.saves,
-                    in_stage=self.in_stage,
+                    in_stage=self.in_stage, spin_ups=self.spin_ups,
                     # flat copies for readers of the first layout (column_report, tests)
                     porosity=bed and bed["porosity"], bed_height=bed and bed["height"], Gs=bed and bed["Gs"],
                     i_cr_terzaghi=bed and bed["i_cr_terzaghi"])

@@ -1,0 +1,112 @@
+# SPDX-License-Identifier: MIT
+"""--resume from a completed stage's compact state alone (checkpoint/stage.json + stage_KK.npz: the grains
+and contacts, no YADE save and no fluid populations; what scripts/reference_run.sh --carry keeps in the
+repository), against --resume from the full checkpoint of the same stage.
+
+The test column from the unbroken run's dry state, to the end of stage 1 (full checkpoint and compact state);
+then stage 2 twice: from the full checkpoint, and from the compact state, whose fluid is re-made with the
+grains held (spin_up in the column script).
+References and tolerances:
+- the re-made fluid against the one stage 1 ended with: the discharge within 1 % of the stage's (the
+  spin-up stops when steady to 0.1 x the stage's 5 % tolerance; measured 0.3 %). What would fail it: a
+  resume that skipped the spin-up starts stage 2 from fluid at rest (q = 0).
+- stage 2 from the two starts: the stage ends steady, so its state is set by the grains and the forcing, not
+  by the fluid it started from, to within the stage's own steady tolerance and the DEM's sensitivity to the
+  first steps' loads. Compared per layer: sigma'/sigma'0 within 0.01 (the spin-up's 0.5 % in the discharge is
+  ~0.5 % of the seepage force, ~0.004 of sigma'0 at 0.75 i_cr; measured 0.003), i_hyd within 0.01
+  (measured 0.001), Z within 0.1 (~6 contact ends in a layer of ~120 grains; measured 0.04); the bed top
+  within 1e-3 of the bed height (measured 4e-5) and the discharge within 1 % (measured 0.1 %). What would
+  fail it: a rebuilt scene without the sieve, the wet damping or the saved contacts' shear forces.
+- a stage.json naming a missing state: exit 2, the file named, nothing run.
+
+usage: /usr/bin/python3 tests/column/check_compact_resume.py YADE SCRIPT UNBROKEN_RUN OUT
+       (FLUIDISE_CLI and PYTHONPATH as for the other column tests)
+"""
+import csv
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from fluidise import column_report
+
+yade, script, unbroken, out = sys.argv[1:5]
+failures = []
+
+
+def check(ok, what):
+    print("%s  %s" % ("ok  " if ok else "FAIL", what))
+    if not ok:
+        failures.append(what)
+
+
+def column(*args):
+    r = subprocess.run([yade, "-n", "-x", script] + list(args), capture_output=True, text=True, timeout=1200)
+    if r.returncode != 0:
+        print(r.stdout[-2000:] + r.stderr[-4000:])
+        sys.exit("column %s failed: exit %d" % (" ".join(args), r.returncode))
+    return r.stderr
+
+
+def rows(run):
+    with open(os.path.join(run, "stages.csv")) as f:
+        return {r["stage"]: r for r in csv.DictReader(f)}
+
+
+def layers(run):
+    """Per layer of stage 2: (sigma'/sigma'0, i_hyd, Z), and the bed height."""
+    with open(os.path.join(run, "checkpoint", "meta.json")) as f:
+        meta = json.load(f)
+    snaps = [meta["snapshots"][0], meta["snapshots"][2]]
+    series = column_report.analyse_series(os.environ["FLUIDISE_CLI"], snaps, meta["bed"]["plan"],
+                                          os.path.join(run, "check"))["snapshots"]
+    return [(l2["sigma"]["zz"] / l0["sigma"]["zz"], l2["i_hyd"], l2["Z"])
+            for l0, l2 in zip(series[0]["layers"], series[1]["layers"])], meta["bed_height"]
+
+
+shutil.rmtree(out, ignore_errors=True)
+full, compact, bad = (os.path.join(out, n) for n in ("full", "compact", "bad"))
+column("--preset", "test", "--dry-from", unbroken, "--stop-after", "1", "--out", full)
+ck = os.path.join(full, "checkpoint")
+with open(os.path.join(ck, "stage.json")) as f:
+    stage = json.load(f)
+check(stage["completed"] == 1 and stage["stage_state"] == "stage_01.npz"
+      and [os.path.basename(p) for p in glob.glob(os.path.join(ck, "stage_*.npz"))] == ["stage_01.npz"],
+      "the compact state of stage 1 only: %s" % sorted(os.listdir(ck)))
+for d in (compact, bad):  # the compact state alone, as a carried run has it
+    shutil.copytree(full, d)
+    for f in glob.glob(os.path.join(d, "checkpoint", "meta.json")) + glob.glob(os.path.join(d, "checkpoint", "scene_*")) \
+            + glob.glob(os.path.join(d, "checkpoint", "fluid_*")):
+        os.remove(f)
+os.remove(os.path.join(bad, "checkpoint", "stage_01.npz"))
+r = subprocess.run([yade, "-n", "-x", script, "--resume", bad], capture_output=True, text=True, timeout=300)
+check(r.returncode == 2 and "stage_01.npz, which is missing" in r.stderr and not os.path.exists(os.path.join(bad, "stages.csv.tmp"))
+      and not glob.glob(os.path.join(bad, "snapshots", "02_*")),
+      "a stage.json naming a missing state: exit %d, %r" % (r.returncode, r.stderr.strip().splitlines()[-1:]))
+
+log_full = column("--resume", full, "--stop-after", "2")
+log_compact = column("--resume", compact, "--stop-after", "2")
+check("from its compact state" in log_compact and "from its compact state" not in log_full,
+      "the full checkpoint resumed as such, the compact state by a spin-up")
+with open(os.path.join(compact, "checkpoint", "meta.json")) as f:
+    spins = json.load(f)["spin_ups"]
+spin = spins[0] if len(spins) == 1 else {}
+dq = abs(spin.get("q", 0.0) / spin.get("q_stage", 1.0) - 1.0)
+check(len(spins) == 1 and spin["after"] == "stage1" and spin["steady"] and dq <= 0.01,
+      "spin-up after stage 1: steady after %s LBM steps, discharge %.2g from the stage's (<= 0.01)"
+      % (spin.get("lbm_steps"), dq))
+
+ra, rb = rows(full)["stage2"], rows(compact)["stage2"]
+(la, height), (lb, _) = layers(full), layers(compact)
+dq = abs(float(rb["q"]) / float(ra["q"]) - 1.0)
+dtop = abs(float(rb["bed_top"]) - float(ra["bed_top"])) / height
+check(ra["steady"] == rb["steady"] == "True" and dq <= 0.01 and dtop <= 1e-3,
+      "stage 2 steady in both; discharge %.2g (<= 0.01), bed top %.2g of the bed height (<= 1e-3)" % (dq, dtop))
+ds, di, dz = (max(abs(a[k] - b[k]) for a, b in zip(la, lb)) for k in range(3))
+check(ds <= 0.01 and di <= 0.01 and dz <= 0.1,
+      "stage 2 per layer: sigma'/sigma'0 %.2g (<= 0.01), i_hyd %.2g (<= 0.01), Z %.3g (<= 0.1)" % (ds, di, dz))
+if failures:
+    sys.exit("compact resume: %d failure(s)" % len(failures))
+print("compact resume: ok")

@@ -580,7 +580,8 @@ def analyse(st):
     """`fluidise analyse` of the series in the layers of the plan (reference: hydrostatic)."""
     from fluidise import column_report
     try:
-        return column_report.analyse_series(fluidise_cli(), st.snapshots, st.bed.plan, st.out)
+        return column_report.analyse_series(fluidise_cli(), st.snapshots, st.bed.plan, st.out,
+                                            prior=column_report.prior_of(st.out))
     except column_report.ReportError as e:
         raise ColumnError(str(e))
 

@@ -20,19 +20,28 @@
 #
 # --checkpoint-every SECONDS is passed on (the column script's default: 1800).
 #
-# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial] [--set KEY=VALUE ...]
+# With --carry it does what --partial does and also keeps in DOCS/carry what the run needs to go on from
+# its last completed stage on another machine, where OUT is gone (fluidise.carry: the compact stage state,
+# the reference snapshot, the analysis of the completed stages; ~10 MB for the reference run; commit it).
+# Without a run in OUT, a DOCS/carry is where the run goes on from (before DOCS/dry): the next stage starts
+# after a fluid spin-up, and the report takes the earlier stages' analysis from it (fluidise analyse
+# --prior).
+#
+# usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial | --carry] [--set KEY=VALUE ...]
 #          [--checkpoint-every SECONDS] [OUT] [DOCS] > reference.log 2>&1 &
 #        (default OUT results/reference, DOCS docs/reference)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep_dry=0
 partial=0
+carry=0
 sets=()
 every=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --keep-dry) keep_dry=1; shift ;;
     --partial) partial=1; shift ;;
+    --carry) partial=1; carry=1; shift ;;
     --checkpoint-every) [ $# -ge 2 ] || { echo "[reference] --checkpoint-every needs SECONDS" >&2; exit 2; }
       every=(--checkpoint-every "$2"); shift 2 ;;
     --set) [ $# -ge 2 ] || { echo "[reference] --set needs KEY=VALUE" >&2; exit 2; }; sets+=(--set "$2"); shift 2 ;;
@@ -71,14 +80,23 @@ if [ "$keep_dry" = 1 ]; then
   keep_dry_state
   exit $?
 fi
+pyenv=(env "PYTHONPATH=$root/build/python${PYTHONPATH:+:$PYTHONPATH}" "FLUIDISE_CLI=${FLUIDISE_CLI:-$root/build/bin/fluidise}")
 if [ "$partial" = 1 ]; then
   report="$(mktemp -d)"
-  PYTHONPATH="$root/build/python${PYTHONPATH:+:$PYTHONPATH}" FLUIDISE_CLI="${FLUIDISE_CLI:-$root/build/bin/fluidise}" \
-    /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
+  stage="$(mktemp -d)"
+  if [ "$carry" = 1 ]; then  # the compact stage state first: the report then covers at least its stages
+    [ -f "$out/checkpoint/stage.json" ] || { echo "[reference] $out has no compact stage state yet" >&2; exit 2; }
+    mkdir -p "$stage/checkpoint"
+    cp "$out/checkpoint/stage.json" "$out"/checkpoint/stage_*.npz "$stage/checkpoint/"
+  fi
+  "${pyenv[@]}" /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
   mkdir -p "$docs"
   keep_report "$report" "$docs/partial"
-  rm -rf "$report"
   echo "[reference] partial report of $out in $docs/partial" >&2
+  if [ "$carry" = 1 ]; then
+    "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry out "$stage" "$report/series.json" "$docs/carry"
+  fi
+  rm -rf "$report" "$stage"
   exit 0
 fi
 # YADE imports the package from build/python, a copy cmake makes of yade_engine/python: a stale copy
@@ -89,7 +107,11 @@ if ! diff -rq -x __pycache__ -x "*.so" "$root/yade_engine/python/fluidise" "$roo
   exit 2
 fi
 if [ ! -f "$out/summary.json" ]; then
-  if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/dry.json" ]; then
+  if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/stage.json" ] || [ -f "$out/checkpoint/dry.json" ]; then
+    yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
+  elif [ -f "$docs/carry/checkpoint/stage.json" ]; then  # a run carried here (--carry) without OUT
+    rm -rf "$out"
+    "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry in "$docs/carry" "$out"
     yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
   elif [ -f "$docs/dry/checkpoint/dry.npz" ]; then
     rm -rf "$out"

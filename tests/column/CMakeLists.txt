@@ -35,6 +35,10 @@ add_test(NAME column_refriction
 add_test(NAME column_compact_resume
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compact_resume.py ${YADE_EXECUTABLE} ${script}
                  ${dir}/unbroken ${dir}/compact-resume)
+# That run carried without its bulk files (fluidise.carry, reference_run.sh --carry) and finished from the copy.
+add_test(NAME column_carry
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_carry.py ${PROJECT_SOURCE_DIR}
+                 ${dir}/compact-resume/full ${dir}/carry)
 # Runs side by side (scripts/compare_columns.py) on the unbroken run's report.
 add_test(NAME column_compare
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_columns.py ${dir}/unbroken ${dir}/compare)
@@ -52,13 +56,15 @@ set_tests_properties(column_from_packing column_compact_dry column_partial_repor
                      column_compact_resume PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
+set_tests_properties(column_compact_resume PROPERTIES FIXTURES_SETUP column_compact_resumed)
+set_tests_properties(column_carry PROPERTIES FIXTURES_REQUIRED column_compact_resumed)
 set_tests_properties(column_refriction PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
 set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
-                     column_compare column_compact_resume PROPERTIES
+                     column_compare column_compact_resume column_carry PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 # scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).

@@ -16,14 +16,21 @@ class ReportError(Exception):
     """A report that cannot be made (the analysis failed, no completed stage)."""
 
 
-def analyse_series(cli, snapshots, plan, out):
+def prior_of(run_dir):
+    """The analysis of the stages whose snapshots a carried run left behind (fluidise.carry), or None."""
+    path = os.path.join(run_dir, "prior_series.json")
+    return path if os.path.exists(path) else None
+
+
+def analyse_series(cli, snapshots, plan, out, prior=None):
     """``fluidise analyse`` of a run's snapshots (the first, hydrostatic, is the reference) in the layers of
-    ``plan`` (a LayerPlan or its dict): out/series.json (with --critical) and out/layers.csv. Returns the
-    series. Raises ReportError with the CLI's message if it fails."""
+    ``plan`` (a LayerPlan or its dict): out/series.json (with --critical) and out/layers.csv. A snapshot
+    analysed in ``prior`` (an earlier series.json, e.g. prior_of(run)) is taken from it (--prior): its file
+    may be gone. Returns the series. Raises ReportError with the CLI's message if it fails."""
     import subprocess
     layers, boundary = (plan["layers"], plan["boundary"]) if isinstance(plan, dict) else (plan.layers, plan.boundary)
     base = [cli, "analyse"] + list(snapshots) + ["--reference", snapshots[0], "--layers", str(layers),
-                                                "--exclude-bottom", repr(boundary)]
+                                                "--exclude-bottom", repr(boundary)] + (["--prior", prior] if prior else [])
     os.makedirs(out, exist_ok=True)
     for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
         r = subprocess.run(base + extra + [os.path.join(out, target)], capture_output=True, text=True)
@@ -389,14 +396,21 @@ def force_chains(out, series, meta, cli=None):
     from . import views
     plan = meta["bed"]["plan"]
     snaps = meta["snapshots"]
-    ex = views.export(snaps, os.path.join(out, "vtk"), layers=plan["layers"], reference=snaps[0],
+    there = [s for s in snaps if os.path.exists(s)]  # a carried run has left the earlier stages' files behind
+    ex = views.export(there, os.path.join(out, "vtk"), layers=plan["layers"], reference=snaps[0],
                       exclude_bottom=plan["boundary"], cli=cli)
+    ex["snapshots"] = dict(zip((snaps.index(s) for s in there), ex["snapshots"]))
     k_on = onset(series, meta)["stage"]
     keys = [("rest", 0)]
     if k_on is not None:
         keys.append(("onset", k_on))
         if k_on + 1 < len(snaps):
             keys.append(("after_onset", k_on + 1))
+    gone = [name for name, k in keys if k not in ex["snapshots"]]
+    if gone:
+        sys.stderr.write("[column] note: no force-chain picture %s: the snapshot was left behind (fluidise.carry)\n"
+                         % ", ".join(gone))
+        keys = [(name, k) for name, k in keys if k in ex["snapshots"]]
     figdir = os.path.join(out, "figures")
     os.makedirs(figdir, exist_ok=True)
     rows = meta["rows"]
@@ -474,7 +488,12 @@ def write_partial(run_dir, cli=None, out=None):
             meta = json.load(f)
     except (OSError, ValueError) as e:
         raise ReportError("%s: no readable checkpoint metadata (%s)" % (path, e))
-    missing = [s for s in meta.get("snapshots", []) if not os.path.exists(s)]
+    prior = prior_of(run_dir)
+    analysed = set()
+    if prior:
+        with open(prior) as f:
+            analysed = {r.get("file") for r in json.load(f).get("snapshots", [])}
+    missing = [s for s in meta.get("snapshots", []) if not os.path.exists(s) and s not in analysed]
     if not meta.get("snapshots") or missing:
         raise ReportError("%s: %s" % (path, "no snapshot yet" if not missing else "snapshot missing: " + missing[0]))
     out = out or os.path.join(run_dir, "partial")
@@ -484,7 +503,7 @@ def write_partial(run_dir, cli=None, out=None):
     exe = cli or os.environ.get("FLUIDISE_CLI") or shutil.which("fluidise")
     if not exe:
         raise ReportError("the analysis CLI 'fluidise' was not found (set FLUIDISE_CLI or put it on PATH)")
-    series = analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], out)
+    series = analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], out, prior=prior)
     with open(os.path.join(run_dir, "stages.csv")) as f:
         _replace_text(os.path.join(out, "stages.csv"), f.read())
     _replace_text(os.path.join(out, "meta.json"), json.dumps(meta, indent=1))

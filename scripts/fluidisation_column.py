@@ -844,6 +844,25 @@ def spin_up(st, eng):
     return rec
 
 
+def check_package_copy():
+    """Refuse to run on a stale copy of the package: cmake copies yade_engine/python/fluidise to
+    build/python, and a run that imports the copy after the source has changed runs old code beside this
+    script (it once stopped the reference run at its first mid-stage checkpoint). Only the copy in this
+    tree's build/ is checked; a package found through $PYTHONPATH elsewhere is the caller's choice."""
+    import filecmp
+    import fluidise
+    copy = os.path.dirname(os.path.abspath(fluidise.__file__))
+    source = os.path.join(_here, "..", "yade_engine", "python", "fluidise")
+    if not os.path.isdir(source) or not os.path.samefile(copy, os.path.join(_here, "..", "build", "python", "fluidise")):
+        return
+    names = sorted(n for n in set(os.listdir(source)) | set(os.listdir(copy)) if n.endswith(".py"))
+    _, differ, missing = filecmp.cmpfiles(source, copy, names, shallow=False)
+    if differ or missing:
+        raise ColumnError("the fluidise package in %s differs from its source %s (%s): run 'cmake %s' (or "
+                          "scripts/setup.sh) first" % (copy, os.path.abspath(source), ", ".join(differ + missing),
+                                                      os.path.abspath(os.path.join(_here, "..", "build"))))
+
+
 def compact_state_of(run_dir):
     """The compact stage state to resume from (checkpoint/stage.json naming its npz), when the run's full
     checkpoint (meta.json with its scene and fluid files) is not there or is older than it (a run carried
@@ -870,6 +889,7 @@ def compact_state_of(run_dir):
 
 
 def run(a):
+    check_package_copy()
     prog = Progress(every=5.0)
     resume_dry = bool(a["resume"]) and resumable_from_dry(a["resume"])
     if resume_dry:

@@ -47,6 +47,29 @@ for preset, needle in (("paper", "preset paper: 17607 grains"), ("reference", "p
     if not ok:
         failures.append("--preset " + preset)
         print(err[-2000:])
+# A stale copy of the package in the tree's build/python (the source changed, cmake not run since): refused
+# before anything is written. On a scratch tree (the script, the built package, a changed source), run
+# without $PYTHONPATH so that the script imports the tree's copy.
+tree = os.path.join(scratch, "tree")
+pkg = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "yade_engine", "python", "fluidise")
+import fluidise  # noqa: E402  (the built package, from $PYTHONPATH)
+shutil.copytree(os.path.dirname(fluidise.__file__), os.path.join(tree, "build", "python", "fluidise"),
+                ignore=shutil.ignore_patterns("__pycache__"))
+shutil.copytree(pkg, os.path.join(tree, "yade_engine", "python", "fluidise"), ignore=shutil.ignore_patterns("__pycache__"))
+with open(os.path.join(tree, "yade_engine", "python", "fluidise", "steady.py"), "a") as f:
+    f.write("# changed after the build\n")
+os.makedirs(os.path.join(tree, "scripts"))
+shutil.copy(script, os.path.join(tree, "scripts"))
+out = os.path.join(scratch, "stale")
+r = subprocess.run([yade, "-n", "-x", os.path.join(tree, "scripts", os.path.basename(script)), "--preset", "test",
+                    "--out", out], capture_output=True, text=True, timeout=300,
+                   env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+err = r.stdout + r.stderr
+ok = r.returncode == 2 and "differs from its source" in err and "(steady.py)" in err and not os.path.exists(out)
+print("%s  a stale build/python copy -> exit %d" % ("ok  " if ok else "FAIL", r.returncode))
+if not ok:
+    failures.append("stale package copy")
+    print(err[-2000:])
 if failures:
     sys.exit("bad input not refused cleanly: %s" % "; ".join(failures))
 print("all bad inputs refused with exit 2 and nothing written")

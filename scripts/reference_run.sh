@@ -113,12 +113,11 @@ if [ ! -f "$out/summary.json" ]; then
     rm -rf "$out"
     "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry in "$docs/carry" "$out"
     yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
-  elif [ -f "$docs/dry/checkpoint/dry.npz" ]; then
+  elif [ -f "$docs/dry/checkpoint/dry.npz" ] || [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; then
+    dry="$docs/dry"  # its own, or a variant's: the reference bed's dry state
+    [ -f "$dry/checkpoint/dry.npz" ] || dry="$root/docs/reference/dry"
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$docs/dry" --out "$out" "${sets[@]}" "${every[@]}"
-  elif [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; then  # a variant: the reference bed's dry state
-    rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$root/docs/reference/dry" --out "$out" "${sets[@]}" "${every[@]}"
+    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$dry" --out "$out" "${sets[@]}" "${every[@]}"
   else
     rm -rf "$out"
     yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}" "${every[@]}"

@@ -41,6 +41,25 @@ def _dump(path, obj):
     os.replace(path + ".tmp", path)
 
 
+def _write(dest, stage, npz, ref, series):
+    """The layout both sides share, in ``dest`` (written to a temporary name, then put in the place of any
+    earlier one): checkpoint/stage.json (the last: it names the rest) and its npz, snapshots/ with the
+    reference snapshot, prior_series.json."""
+    tmp = dest.rstrip("/") + ".tmp.%d" % os.getpid()
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(os.path.join(tmp, "checkpoint"))
+    os.makedirs(os.path.join(tmp, "snapshots"))
+    shutil.copy2(npz, os.path.join(tmp, "checkpoint", stage["stage_state"]))
+    shutil.copy2(ref, os.path.join(tmp, "snapshots", os.path.basename(ref)))
+    _dump(os.path.join(tmp, PRIOR), series)
+    _dump(os.path.join(tmp, "checkpoint", "stage.json"), stage)
+    old = dest.rstrip("/") + ".old.%d" % os.getpid()
+    if os.path.exists(dest):
+        os.rename(dest, old)
+    os.replace(tmp, dest)
+    shutil.rmtree(old, ignore_errors=True)
+
+
 def carry_out(run_dir, series_path, carry_dir):
     """The carried copy of ``run_dir`` in ``carry_dir``: checkpoint/stage.json and its npz, the reference
     snapshot, and ``series_path`` (the analysis of the completed stages, e.g. from the partial report;
@@ -58,16 +77,7 @@ def carry_out(run_dir, series_path, carry_dir):
     ref = stage["snapshots"][0]
     if not os.path.exists(ref):
         raise CarryError("%s: the reference snapshot %s is missing" % (ck, ref))
-    tmp = carry_dir.rstrip("/") + ".tmp.%d" % os.getpid()
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(os.path.join(tmp, "checkpoint"))
-    os.makedirs(os.path.join(tmp, "snapshots"))
-    shutil.copy2(npz, os.path.join(tmp, "checkpoint", stage["stage_state"]))
-    shutil.copy2(ref, os.path.join(tmp, "snapshots", os.path.basename(ref)))
-    _dump(os.path.join(tmp, PRIOR), series)
-    _dump(os.path.join(tmp, "checkpoint", "stage.json"), stage)  # the last: it names the rest
-    shutil.rmtree(carry_dir, ignore_errors=True)
-    os.replace(tmp, carry_dir)
+    _write(carry_dir, stage, npz, ref, series)
     return stage
 
 
@@ -88,17 +98,9 @@ def carry_in(carry_dir, run_dir):
     for f in (ref, npz):
         if not os.path.exists(f):
             raise CarryError("%s: %s is missing" % (carry_dir, f))
-    tmp = run_dir.rstrip("/") + ".tmp.%d" % os.getpid()
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(os.path.join(tmp, "checkpoint"))
-    os.makedirs(os.path.join(tmp, "snapshots"))
-    shutil.copy2(npz, os.path.join(tmp, "checkpoint"))
-    shutil.copy2(ref, os.path.join(tmp, "snapshots"))
-    _dump(os.path.join(tmp, PRIOR), series)
-    _dump(os.path.join(tmp, "checkpoint", "stage.json"), stage)
     if os.path.exists(run_dir):
-        os.rmdir(run_dir)  # empty (no checkpoint): replaced by the new one
-    os.replace(tmp, run_dir)
+        os.rmdir(run_dir)  # empty: replaced by the new one
+    _write(run_dir, stage, npz, ref, series)
     return stage["completed"]
 
 

@@ -460,11 +460,13 @@ def wet_step(st, eng):
     return min(dem_step(st, eng.coupler.speed_limit, eng), eng.dt_lbm)
 
 
-def mean_discharge(eng):
-    """Superficial velocity [m/s]: the mean over all horizontal slices of the lattice (in a steady,
-    incompressible flow every slice carries the same discharge)."""
-    q = np.asarray(eng.fluid_profile()["discharge_velocity"])
-    return float(np.mean(q))
+def discharges(eng):
+    """(the bed's superficial velocity, the mean over every slice of the lattice) [m/s]: the first
+    (fluidise.bed.bed_discharge, floor to bed top) is the stage's discharge; the second, which runs
+    before session 8 reported, includes the free fluid's ringing."""
+    f = eng.fluid_profile()
+    q = np.asarray(f["discharge_velocity"])
+    return fbed.bed_discharge(f["z"], q, 0.0, eng.bed_top()), float(np.mean(q))
 
 
 def sampling(p, dt_lbm):
@@ -521,7 +523,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         if done < ramp:
             apply((done + 0.5 * chunk) / ramp)
         eng.advance(chunk)
-        q = mean_discharge(eng)
+        q, q_lattice = discharges(eng)
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
@@ -548,7 +550,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         ov = fy.contact_state(O, st.ids)["overlap_d"]
     st.dt_dem = O.dt
     return StageRow(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
-                    lbm_steps=eng.coupler.lbm_step, q=q, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
+                    lbm_steps=eng.coupler.lbm_step, q=q, q_lattice=q_lattice, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
                     mach_max=ma_max, dt_dem=O.dt, n_sub=eng.n_sub,
                     overlap_max_d=float(ov.max()) if len(ov) else 0.0,
                     overlap_mean_d=float(ov.mean()) if len(ov) else 0.0, wall=wall, wall_lbm=ct["lbm"],
@@ -829,15 +831,17 @@ def spin_up(st, eng):
             eng.set_seepage(0.0, 0.0, 0.0)
         eng.coupler.step(pos, vel, ang, eng.radius, chunk)
         done += chunk
-        q = mean_discharge(eng)
+        q = discharges(eng)[0]
         win.add(q=q)
         steady = done >= ramp and win.steady()
         prog.update(O.iter, O.time, done=done, total=n_max, extra="q=%.4g m/s (the stage ended at %.4g)" % (q, row.q))
         if steady or done >= n_max:
             break
     rec = dict(after=row.stage, lbm_steps=done, q=q, q_stage=row.q, steady=bool(steady), wall=time.time() - w0)
-    print("[column] fluid spin-up after %s: %s after %d LBM steps (%.0f s), q %.5g m/s against the stage's %.5g"
-          % (row.stage, "steady" if steady else "NOT steady", done, rec["wall"], q, row.q), file=sys.stderr, flush=True)
+    print("[column] fluid spin-up after %s: %s after %d LBM steps (%.0f s), the bed's discharge %.5g m/s against "
+          "the stage's %.5g%s" % (row.stage, "steady" if steady else "NOT steady", done, rec["wall"], q, row.q,
+                                  "" if row.q_lattice is not None else " (a run before session 8: the lattice's mean)"),
+          file=sys.stderr, flush=True)
     if not steady:
         raise ColumnError("--resume: the fluid of %s did not become steady in %d LBM steps with the grains held; "
                           "resume from a full checkpoint" % (row.stage, done))

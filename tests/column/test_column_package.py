@@ -51,6 +51,19 @@ check(abs(K - 1e-3) < 1e-15 and dev < 1e-12, "Darcy K of an exact line (K = %.3g
 K, dev = bed.darcy_conductivity([0.5, 1.0], [1.1e-3, 1.0e-3])
 check(abs(dev - abs(1.1e-3 - K * 0.5) / (K * 0.5)) < 1e-12, "Darcy fit reports the largest relative deviation")
 
+# The bed's discharge: the mean over the slices inside the bed only. A profile with a bed at 0.35 mm/s and
+# free fluid ringing at 0.8-1.2 mm/s around it (as the reference column's stage 1 ended): exactly 0.35 mm/s
+# (the lattice mean would be 0.58), the bounds inclusive; no slice in the range is an error.
+z = np.linspace(-1e-3, 31e-3, 33)
+q = np.where((z >= 0) & (z <= 24e-3), 0.35e-3, 1e-3 + 0.2e-3 * np.sin(z * 1e3))
+check(abs(bed.bed_discharge(z, q, 0.0, 24e-3) - 0.35e-3) < 1e-15 and abs(np.mean(q) - 0.35e-3) > 1e-4,
+      "bed discharge %.4g m/s of a profile whose lattice mean is %.4g m/s" % (bed.bed_discharge(z, q, 0.0, 24e-3), np.mean(q)))
+try:
+    bed.bed_discharge(z, q, 40e-3, 50e-3)
+    check(False, "bed_discharge without a slice in the range raises")
+except ValueError as e:
+    check("no lattice slice" in str(e), "bed_discharge without a slice: %s" % e)
+
 # Layer plan: the REV rule. A 10 mm bed of d_max 0.45 mm: boundary 0.45 mm, room 9.55 mm, 2 d_max = 0.9 mm
 # -> 10 layers fit (10.6); a 2.77 mm bed -> floor(2.32 / 0.9) = 2 layers (reduced, said in the note).
 pl = bed.layer_plan(10e-3, 0.45e-3, 10)

@@ -9,6 +9,7 @@
   (the REV rule of Haq et al. 2023, section 3.2).
 - ``darcy_conductivity``, ``kozeny_carman_conductivity``, ``ergun_conductivity``: the flow curve's
   hydraulic conductivity against the classical estimates at the bed's porosity.
+- ``bed_discharge``: the discharge through the bed, the mean over the lattice's slices inside it.
 """
 import math
 from dataclasses import asdict, dataclass
@@ -59,6 +60,21 @@ def ergun_conductivity(n, d, nu, g=9.81):
     """The same from the viscous term of Ergun's equation (150 instead of 180; its inertial term is
     negligible at the column's Re < 0.1)."""
     return kozeny_carman_conductivity(n, d, nu, g, constant=150.0)
+
+
+def bed_discharge(z, discharge, z_bottom, z_top):
+    """The superficial velocity through the bed [m/s]: the mean of a slice profile (``z`` the slices'
+    centres [m], ``discharge`` their superficial velocities [m/s], e.g. PsmEngine.fluid_profile()) over the
+    slices with z_bottom <= z <= z_top (the bed). Not the mean over the whole lattice: the free fluid below
+    the floor and above the bed carries the lattice's acoustic ringing, which the bed's resistance holds
+    back and the fluid's low lattice viscosity hardly damps (in the reference column at the end of a
+    stage: 0.8-1.2 mm/s there against the bed's 0.33-0.39 mm/s). In a steady flow every slice carries the
+    same discharge. ValueError if no slice lies in the range."""
+    z, q = np.asarray(z, dtype=float), np.asarray(discharge, dtype=float)
+    inside = (z >= z_bottom) & (z <= z_top)
+    if not inside.any():
+        raise ValueError("bed_discharge: no lattice slice between z = %g and %g m" % (z_bottom, z_top))
+    return float(q[inside].mean())
 
 
 def darcy_conductivity(gradients, discharges):

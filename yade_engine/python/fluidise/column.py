@@ -216,7 +216,8 @@ class StageRow:
     time: float              # simulated time at the stage end [s]
     stage_time: float        # simulated duration [s]
     lbm_steps: int
-    q: float                 # discharge velocity [m/s]
+    q: float                 # discharge velocity through the bed [m/s] (fluidise.bed.bed_discharge; before
+    #                          session 8 the mean over the whole lattice, now q_lattice)
     v_mean: float            # mean grain speed [m/s]
     bed_top: float           # [m]
     steady: bool
@@ -231,6 +232,7 @@ class StageRow:
     wall_python: float
     wall_dem_other: float
     cpu: float = 0.0         # process CPU time over the stage [s] (all threads)
+    q_lattice: float = None  # the mean discharge over every slice of the lattice, free fluid included [m/s]
 
 
 STAGE_KEYS = [f.name for f in fields(StageRow)]

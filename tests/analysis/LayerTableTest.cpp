@@ -63,15 +63,23 @@ TEST(LayerTable, JsonStructure) {
     EXPECT_FALSE(j.contains("critical"));
 }
 
-// Reference: only the requested metrics are computed; B_R appears with a reference (0 % against
-// itself), i_hyd with /fluid.
-TEST(LayerTable, OnlyRequestedAndAvailableMetrics) {
+namespace {
+//! The hand network with a linear /fluid pressure profile over its 2 m (i = 1) and no discharge.
+snapshot::Snapshot handNetworkWithFluid() {
     auto s = fixtures::makeHandNetwork();
     snapshot::Fluid f;
     f.profileZ = {0.0, 2.0};
     f.pressure = {1000.0 * 9.81 * 2.0, 0.0};
     f.dischargeVelocity = {0.0, 0.0};
     s.fluid = f;
+    return s;
+}
+} // namespace
+
+// Reference: only the requested metrics are computed; B_R appears with a reference (0 % against
+// itself), i_hyd with /fluid.
+TEST(LayerTable, OnlyRequestedAndAvailableMetrics) {
+    const auto s = handNetworkWithFluid();
     std::ostringstream os;
     analyse(s, MetricSet::parse("ms,br,ihyd"), &s).writeJson(os);
     const Json l1 = Json::parse(os.str())["snapshots"][0]["layers"][0];
@@ -104,12 +112,7 @@ namespace {
 //! Z_cdf, B_R, i_hyd, d50/d85/S2), NaN values (written as null), an empty layer (no d_max) and a
 //! second snapshot along x with only some metrics (absent keys).
 LayerTable fullTable() {
-    auto s = fixtures::makeHandNetwork();
-    snapshot::Fluid f;
-    f.profileZ = {0.0, 2.0};
-    f.pressure = {1000.0 * 9.81 * 2.0, 0.0};
-    f.dischargeVelocity = {0.0, 0.0};
-    s.fluid = f;
+    auto s = handNetworkWithFluid();
     s.time = 0.125;
     LayerTable t = analyse(s, MetricSet{}, &s);
     auto& l2 = t.snapshots[0].layers[1];

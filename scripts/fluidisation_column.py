@@ -34,9 +34,9 @@ fields), stages.csv, series.json, layers.csv, figures/*.png (with the force chai
 after onset), vtk/ (ParaView: series.pvd), summary.json, summary.txt, checkpoint/ (YADE save + fluid
 state of the last completed stage, and of a stage in progress every --checkpoint-every s of wall time,
 default 1800, not with --mpi; --resume DIR continues a killed run from there with the same results to
-round-off; and the compact state of the last completed stage, stage.json + stage_KK.npz, the grains and
-contacts only: --resume falls back to it when the full checkpoint is gone or older, re-making the fluid
-with the grains held, and gives the next stage to within its steady tolerance, tested).
+round-off; and beside each, its compact state, stage.json + stage_NNNN.npz, the grains and contacts only:
+--resume falls back to it when the full checkpoint is gone or older, re-making the fluid with the grains
+held, and gives the stage to within the DEM's sensitivity to the path, tested).
 --mpi (under mpiexec, N >= 2 ranks): the DEM of every stage (deposition, friction, coupled stages) runs on
 YADE's MPI engine (yade.mpy) over the N - 1 worker ranks, the lattice, snapshots, checkpoints and the
 analysis on rank 0 (fluidise.mpi); the outputs are those of the serial run. Without --mpi nothing of MPI
@@ -522,6 +522,8 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         done = eng.coupler.lbm_step - step0
         if done < ramp:
             apply((done + 0.5 * chunk) / ramp)
+        elif applied[0] < 1.0:  # past the ramp: the full gradient (the ramp's last chunk had its midpoint's)
+            apply(1.0)
         eng.advance(chunk)
         q, q_lattice = discharges(eng)
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
@@ -769,18 +771,25 @@ def checkpoint(st, eng):
 
 
 def save_stage_state(st):
-    """The compact state of the stage just completed: checkpoint/stage_KK.npz (the grains and contacts,
-    fluidise.yade.save_state: ~300 B per grain where the full checkpoint needs ~150 B per lattice cell
-    for the fluid's populations) and checkpoint/stage.json (the run's metadata, written last: it names the
-    npz and is the commit point). It is what a run carries across machines (scripts/reference_run.sh
-    --carry): --resume re-makes the fluid of a completed, steady stage from the grains (restore_compact)."""
+    """The compact state of the stage just completed, or of the stage in progress (st.in_stage, at its
+    checkpoints): checkpoint/stage_NNNN.npz (named by the save counter; the grains and contacts,
+    fluidise.yade.save_state: ~300 B per grain where the full checkpoint needs ~150 B per lattice cell for
+    the fluid's populations) and checkpoint/stage.json (the run's metadata, written last: it names the npz
+    and is the commit point). It is what a run carries across machines (scripts/reference_run.sh --carry):
+    --resume re-makes the fluid from the grains (restore_compact)."""
     ck = os.path.join(st.out, "checkpoint")
-    name = "stage_%02d.npz" % st.completed
+    name = "stage_%04d.npz" % st.saves
     fy.save_state(O, st.ids, os.path.join(ck, name))
     write_json(os.path.join(ck, "stage.json"), dict(st.to_json(), stage_state=name))
     for other in os.listdir(ck):
         if re.fullmatch(r"stage_\d+\.npz", other) and other != name:
             os.remove(os.path.join(ck, other))
+
+
+def progress_of(meta):
+    """How far a checkpoint's metadata has got: (stages completed, LBM steps into the next, -1 at a stage's
+    end)."""
+    return meta["completed"], meta["in_stage"]["done"] if meta.get("in_stage") else -1
 
 
 def restore_compact(st, state_path):
@@ -801,30 +810,40 @@ def restore_compact(st, state_path):
         raise ColumnError("--resume: %s holds other grains than the run's metadata" % state_path)
     eng = make_engine(st, st.dt_dem)
     st.spin_ups.append(spin_up(st, eng))
-    print("[column] resumed %s after stage %d (%s) from its compact state at t = %.4g s"
-          % (st.out, st.completed, st.rows[-1].stage, O.time), file=sys.stderr, flush=True)
+    print("[column] resumed %s after stage %d (%s)%s from its compact state at t = %.4g s"
+          % (st.out, st.completed, st.rows[-1].stage, "" if not st.in_stage else
+             ", in stage %d after %d LBM steps" % (st.in_stage["stage"], st.in_stage["done"]), O.time),
+          file=sys.stderr, flush=True)
     return eng
 
 
 def spin_up(st, eng):
-    """The fluid of the last completed stage re-made with the grains held where they are: from rest, the
-    stage's seepage raised along the stage ramp, then held until the discharge is steady (the stage's own
-    test: steady_window samples within steady_tol) or for stage_max_time. A completed stage ended steady,
-    and the steady flow through a fixed packing is set by the packing and the forcing alone; the fluid's
-    transients decay within the ramp, much faster than the grains move (checked: column_compact_resume).
-    Returns its record (LBM steps, the discharge it reached against the stage's, steady)."""
+    """The fluid of the saved state re-made with the grains held where they are: from rest, the seepage it
+    had (the last completed stage's, or within a stage in progress the ramp's value where it was saved)
+    raised along the stage ramp, then held until the bed's discharge is steady to SPIN_UP_TOL of the
+    stage's test, or for stage_max_time. The flow through a fixed packing is set by the packing and the
+    forcing alone; the bed's flow follows the forcing much faster than the grains move (checked:
+    column_compact_resume). Returns its record (LBM steps, the discharge it reached against the one saved,
+    steady)."""
     p, row = st.params, st.rows[-1]
     chunk, ramp = sampling(p, eng.dt_lbm)
-    head = None if st.completed == 0 else st.rows[0].bed_top  # as coupled_stage() had it
+    head = None if st.completed == 0 and not st.in_stage else st.rows[0].bed_top  # as coupled_stage() had it
+    target, q_saved, after = row.gradient, row.q, row.stage
+    if st.in_stage:  # the gradient coupled_stage() had applied, and its last sample's discharge
+        k, frac = st.in_stage["stage"], min(1.0, st.in_stage["applied"])
+        G = p["rho_f"] * p["g"] * st.i_o(k)
+        target = row.gradient + (G - row.gradient) * 0.5 * (1 - math.cos(math.pi * frac))
+        q_saved = st.in_stage["samples"][-1][0] if st.in_stage["samples"] else float("nan")
+        after = "stage%d after %d LBM steps" % (k, st.in_stage["done"])
     pos, vel, ang = eng.gather()
     win = SteadyWindow(["q"], p["steady_window"], SPIN_UP_TOL * p["steady_tol"], [SPIN_UP_TOL * p["q_floor"]])
     prog = Progress(every=5.0)
-    prog.start_stage("fluid spin-up after %s (grains held)" % row.stage)
+    prog.start_stage("fluid spin-up, %s (grains held)" % after)
     done, w0 = 0, time.time()
     n_max = int(round(p["stage_max_time"] / eng.dt_lbm))
     while True:
         frac = min(1.0, (done + 0.5 * chunk) / ramp) if ramp > 0 else 1.0
-        g = row.gradient * 0.5 * (1 - math.cos(math.pi * frac))
+        g = target * 0.5 * (1 - math.cos(math.pi * frac))
         if g != 0:
             eng.set_seepage(g, 0.0, None, head_height=head)
         else:
@@ -834,17 +853,17 @@ def spin_up(st, eng):
         q = discharges(eng)[0]
         win.add(q=q)
         steady = done >= ramp and win.steady()
-        prog.update(O.iter, O.time, done=done, total=n_max, extra="q=%.4g m/s (the stage ended at %.4g)" % (q, row.q))
+        prog.update(O.iter, O.time, done=done, total=n_max, extra="q=%.4g m/s (saved: %.4g)" % (q, q_saved))
         if steady or done >= n_max:
             break
-    rec = dict(after=row.stage, lbm_steps=done, q=q, q_stage=row.q, steady=bool(steady), wall=time.time() - w0)
-    print("[column] fluid spin-up after %s: %s after %d LBM steps (%.0f s), the bed's discharge %.5g m/s against "
-          "the stage's %.5g%s" % (row.stage, "steady" if steady else "NOT steady", done, rec["wall"], q, row.q,
-                                  "" if row.q_lattice is not None else " (a run before session 8: the lattice's mean)"),
+    rec = dict(after=after, lbm_steps=done, q=q, q_stage=q_saved, steady=bool(steady), wall=time.time() - w0)
+    print("[column] fluid spin-up, %s: %s after %d LBM steps (%.0f s), the bed's discharge %.5g m/s against "
+          "the saved %.5g%s" % (after, "steady" if steady else "NOT steady", done, rec["wall"], q, q_saved,
+                                "" if row.q_lattice is not None else " (a run before session 8: the lattice's mean)"),
           file=sys.stderr, flush=True)
     if not steady:
-        raise ColumnError("--resume: the fluid of %s did not become steady in %d LBM steps with the grains held; "
-                          "resume from a full checkpoint" % (row.stage, done))
+        raise ColumnError("--resume: the fluid, %s, did not become steady in %d LBM steps with the grains held; "
+                          "resume from a full checkpoint" % (after, done))
     return rec
 
 
@@ -876,14 +895,14 @@ def compact_state_of(run_dir):
     try:
         with open(os.path.join(ck, "stage.json")) as f:
             j = json.load(f)
-        compact = (j["completed"], os.path.join(ck, j["stage_state"]))
+        compact = (progress_of(j), os.path.join(ck, j["stage_state"]))
     except (OSError, ValueError, KeyError):
         return None
     try:
         with open(os.path.join(ck, "meta.json")) as f:
             m = json.load(f)
         full = all(os.path.exists(os.path.join(ck, n)) for n in m["checkpoint_files"].values())
-        if full and (m["completed"], 1 if m.get("in_stage") else 0) >= (compact[0], 0):
+        if full and progress_of(m) >= compact[0]:
             return None
     except (OSError, ValueError, KeyError):
         pass
@@ -946,6 +965,8 @@ def run(a):
             st.in_stage = dict(progress, stage=k)
             st.dt_dem = O.dt
             checkpoint(st, eng)
+            if progress["applied"] >= 1:  # past the ramp, where the grains' response to a changing load is
+                save_stage_state(st)       # not held up by the spin-up (measured: column_compact_resume)
             print("[column] stage %d in progress checkpointed (%d LBM steps done)" % (k, progress["done"]),
                   file=sys.stderr, flush=True)
         resumed = st.in_stage if st.in_stage and st.in_stage["stage"] == k else None

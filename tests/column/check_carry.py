@@ -59,7 +59,11 @@ script("--carry", run, docs)
 files = sorted(os.path.relpath(os.path.join(d, f), os.path.join(docs, "carry"))
                for d, _, fs in os.walk(os.path.join(docs, "carry")) for f in fs)
 size = sum(os.path.getsize(os.path.join(docs, "carry", f)) for f in files)
-check(files == ["checkpoint/stage.json", "checkpoint/stage_02.npz", "prior_series.json", "snapshots/00_hydrostatic.h5"]
+with open(os.path.join(docs, "carry", "checkpoint", "stage.json")) as f:
+    carried_stage = json.load(f)
+check(carried_stage["completed"] == 2 and not carried_stage["in_stage"]
+      and files == ["checkpoint/stage.json", "checkpoint/" + carried_stage["stage_state"], "prior_series.json",
+                    "snapshots/00_hydrostatic.h5"]
       and os.path.exists(os.path.join(docs, "partial", "summary.json")),
       "carried: %s (%.2f MB), and the partial report" % (files, size / 1e6))
 

@@ -793,7 +793,8 @@ def progress_of(meta):
 
 
 def restore_compact(st, state_path):
-    """The scene of a completed stage from its compact state (save_stage_state): the column rebuilt around
+    """The scene of a saved state (a completed stage, or a stage in progress) from its compact copy
+    (save_stage_state): the column rebuilt around
     the saved grains and contacts (the walls, then the top sieve where saturate() put it, so every body
     gets its saved id), the wet engines, and the fluid re-made by spin_up()."""
     p, geo = st.params, st.geometry

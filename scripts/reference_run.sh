@@ -21,11 +21,11 @@
 # --checkpoint-every SECONDS is passed on (the column script's default: 1800).
 #
 # With --carry it does what --partial does and also keeps in DOCS/carry what the run needs to go on from
-# its last completed stage on another machine, where OUT is gone (fluidise.carry: the compact stage state,
-# the reference snapshot, the analysis of the completed stages; ~10 MB for the reference run; commit it).
-# Without a run in OUT, a DOCS/carry is where the run goes on from (before DOCS/dry): the next stage starts
-# after a fluid spin-up, and the report takes the earlier stages' analysis from it (fluidise analyse
-# --prior).
+# its last compact state (a completed stage, or a stage in progress past its ramp) on another machine,
+# where OUT is gone (fluidise.carry: that state, the reference snapshot, the analysis of the completed
+# stages; ~13 MB for the reference run; commit it). Without a run in OUT, a DOCS/carry is where the run
+# goes on from (before DOCS/dry), after a fluid spin-up; the report takes the earlier stages' analysis from
+# it (fluidise analyse --prior).
 #
 # usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial | --carry] [--set KEY=VALUE ...]
 #          [--checkpoint-every SECONDS] [OUT] [DOCS] > reference.log 2>&1 &
@@ -84,10 +84,16 @@ pyenv=(env "PYTHONPATH=$root/build/python${PYTHONPATH:+:$PYTHONPATH}" "FLUIDISE_
 if [ "$partial" = 1 ]; then
   report="$(mktemp -d)"
   stage="$(mktemp -d)"
-  if [ "$carry" = 1 ]; then  # the compact stage state first: the report then covers at least its stages
+  if [ "$carry" = 1 ]; then  # the compact state first: the report then covers at least its stages
     [ -f "$out/checkpoint/stage.json" ] || { echo "[reference] $out has no compact stage state yet" >&2; exit 2; }
     mkdir -p "$stage/checkpoint"
-    cp "$out/checkpoint/stage.json" "$out"/checkpoint/stage_*.npz "$stage/checkpoint/"
+    for attempt in 1 2 3; do  # the run may replace it meanwhile (stage.json names its npz, the older one goes)
+      cp "$out/checkpoint/stage.json" "$stage/checkpoint/"
+      npz="$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["stage_state"])' "$stage/checkpoint/stage.json")"
+      cp "$out/checkpoint/$npz" "$stage/checkpoint/" 2> /dev/null && break
+      [ "$attempt" = 3 ] && { echo "[reference] $out/checkpoint/$npz is gone (the run keeps replacing it)" >&2; exit 2; }
+      sleep 5
+    done
   fi
   "${pyenv[@]}" /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
   mkdir -p "$docs"

@@ -164,9 +164,14 @@ PRESETS = {
     # BGK tau 0.56 with Eq. 28, and stages 0.05 i_cr apart near i_cr (the onset state is the last stage
     # before lift-off: stages 0.1 i_cr apart made it the noisiest quantity of the study). A longer cap
     # than the demo's 0.045 s: the study's 3.4x taller bed (7200 grains) hit it before steady in 4 of 7
-    # stages; a stage ends as soon as it is steady, so the cap costs only where it is needed.
+    # stages; a stage ends as soon as it is steady, so the cap costs only where it is needed. The grain
+    # speed's floor 1e-4 m/s instead of 1e-3 (session 8): once the discharge was the bed's, which is steady
+    # soon after the ramp, the 1e-3 floor let a stage end while the bed still relaxed from the ramp (stage
+    # 4: 1.8e-4 m/s, falling by 5e-5 per window, passed), and a stage ended early over-states the sliding
+    # (docs/convergence/hold_time.md: 0.168 after 0.02 s, 0.046 after 0.1 s at 0.9 i_cr); at rest the grains
+    # move at <= 2.2e-6 m/s (stages 1-3), well inside the 5e-6 it allows.
     "reference": dict(n_grains=17607, young=3e7, stages=[0.25, 0.5, 0.75, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.25],
-                      stage_max_time=0.2, dry_max_time=1.5),
+                      stage_max_time=0.2, dry_max_time=1.5, v_floor=1e-4),
     # ctest: 600 grains in a column 5 d_max wide with the production walls (frictional, mu_wall 0.3), the
     # paper's layer rule (5 layers of >= 2 d_max above the floor's boundary layer), stages long enough to
     # become steady (0.1 s: the small column's discharge settles in 0.05-0.08 s).

@@ -468,7 +468,7 @@ def wet_step(st, eng):
 def discharges(eng):
     """(the bed's superficial velocity, the mean over every slice of the lattice) [m/s]: the first
     (fluidise.bed.bed_discharge, floor to bed top) is the stage's discharge; the second, which runs
-    before session 8 reported, includes the free fluid's ringing."""
+    before session 8 reported, mixes in the free fluid (its ringing, and the profile's weighting)."""
     f = eng.fluid_profile()
     q = np.asarray(f["discharge_velocity"])
     return fbed.bed_discharge(f["z"], q, 0.0, eng.bed_top()), float(np.mean(q))

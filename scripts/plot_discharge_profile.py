@@ -2,8 +2,9 @@
 """The fluid's slice profiles of column snapshots: the superficial velocity (discharge) and the excess pore
 pressure against height, with the bed (floor to its top, max z + r) shaded, and the bed's discharge
 (fluidise.bed.bed_discharge) against the lattice's mean. In a steady flow every slice carries the same
-discharge; a profile that differs between the bed and the free fluid above and below it is a flow that is
-not steady there (the lattice's acoustic ringing, which the bed's resistance holds back).
+lattice mass flux: a free fluid whose discharge varies along z is not steady (a tall column's ringing);
+a steady difference between the bed and the free fluid is the profile's fluid-fraction weighting of the
+bed's partly solid cells (README, the reference run).
 
 usage: /usr/bin/python3 scripts/plot_discharge_profile.py SNAPSHOT.h5 [SNAPSHOT.h5 ...] -o PNG
        (PYTHONPATH=build/python)

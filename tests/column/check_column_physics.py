@@ -77,7 +77,7 @@ for k in [0] + pre:
 # pressure waves). Below i_cr: Darcy's law q = K i, every stage within 10 % of the least-squares line
 # through the origin (measured 1.3 %), and K within 25 % of Kozeny-Carman at the bed's porosity and Sauter
 # diameter (measured -14 % with the bed's discharge, +2 % with the lattice's mean that runs before session 8
-# reported, which the free fluid's ringing inflates; Kozeny-Carman itself is an estimate whose constant,
+# reported, which mixes in the free fluid; Kozeny-Carman itself is an estimate whose constant,
 # 180, and Ergun's, 150, already differ by 20 %).
 q_half = float(rows[stage_at(0.5)]["q"])
 check(abs(float(rows[0]["q"])) < 0.02 * q_half, "hydrostatic |q| = %.3g m/s < 2 %% of q(0.5 i_cr) = %.3g m/s"

@@ -13,9 +13,8 @@ References and tolerances:
   fluid at rest (q = 0).
 - stage 2 from the two starts: the stage ends steady, so its state is set by the grains and the forcing,
   not by the fluid it started from, to within the DEM's sensitivity to the path. The two starts differ in
-  the free fluid's ringing, which the full checkpoint carries and the spin-up does not (at stage 1's end
-  the fluid above and below the bed carries 1.0-1.1 mm/s against the bed's 0.68 mm/s), so the grains
-  see other loads early in the stage; the stage ends at 0.027 s with them still creeping (6e-6 m/s), and
+  the fluid's transient state, which the full checkpoint carries and the spin-up does not (it makes a
+  steady flow), so the grains see other loads early in the stage; the stage ends at 0.027 s with them still creeping (6e-6 m/s), and
   its end state keeps part of that difference. Compared per layer: sigma'/sigma'0 within 0.02 (measured
   0.0087, 0.25-0.37 Pa in layers 2-5 with the same pressure drop across the bed to 0.01 Pa; 0.02 is a
   fifth of the step between stages near onset), i_hyd within 0.01 (measured 0.003), Z within 0.1 (~6
@@ -24,10 +23,10 @@ References and tolerances:
 - the same for the compact state of stage 2 in progress (a stage in progress writes one only past its
   gradient ramp; the run killed after the first, 231 LBM steps in): the spin-up goes to the stage's
   gradient, and the stage goes on from its saved window for the ~150 LBM steps it has left. A coarser
-  approximation than at a stage's end: the stage ends before the ringing the ramp set off in the full
-  run has its counterpart here, and the ringing's pressure at the bed's ends (0.3-0.6 Pa in the headroom of
-  the full run's snapshots, where a steady flow has none) is up to 0.07 of the rho_f g h = 9 Pa over a
-  layer. Tolerances: sigma'/sigma'0 and i_hyd within 0.03 (measured 0.019 and 0.022), the rest as above.
+  approximation than at a stage's end: the stage ends ~150 steps after the resume, before the fluid's
+  transient state of the full run has its counterpart here; the excess pressure in the headroom of the
+  full run's snapshots (0.3-0.6 Pa, where a steady flow has none) is up to 0.07 of the rho_f g h = 9 Pa
+  over a layer. Tolerances: sigma'/sigma'0 and i_hyd within 0.03 (measured 0.019 and 0.022), the rest as above.
   A carried run resumes from such a state at most once per session. (Saved in the middle of the ramp,
   105 of its 205 steps, the grains' response to the rising load is held up by the spin-up as well:
   sigma'/sigma'0 0.026 off; hence no compact state there.)

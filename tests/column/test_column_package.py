@@ -52,7 +52,7 @@ K, dev = bed.darcy_conductivity([0.5, 1.0], [1.1e-3, 1.0e-3])
 check(abs(dev - abs(1.1e-3 - K * 0.5) / (K * 0.5)) < 1e-12, "Darcy fit reports the largest relative deviation")
 
 # The bed's discharge: the mean over the slices inside the bed only. A profile with a bed at 0.35 mm/s and
-# free fluid ringing at 0.8-1.2 mm/s around it (as the reference column's stage 1 ended): exactly 0.35 mm/s
+# free fluid at 0.8-1.2 mm/s around it (as the reference column's stage 1 ended): exactly 0.35 mm/s
 # (the lattice mean would be 0.58), the bounds inclusive; no slice in the range is an error.
 z = np.linspace(-1e-3, 31e-3, 33)
 q = np.where((z >= 0) & (z <= 24e-3), 0.35e-3, 1e-3 + 0.2e-3 * np.sin(z * 1e3))

@@ -65,11 +65,13 @@ def ergun_conductivity(n, d, nu, g=9.81):
 def bed_discharge(z, discharge, z_bottom, z_top):
     """The superficial velocity through the bed [m/s]: the mean of a slice profile (``z`` the slices'
     centres [m], ``discharge`` their superficial velocities [m/s], e.g. PsmEngine.fluid_profile()) over the
-    slices with z_bottom <= z <= z_top (the bed). Not the mean over the whole lattice: the free fluid below
-    the floor and above the bed carries the lattice's acoustic ringing, which the bed's resistance holds
-    back and the fluid's low lattice viscosity hardly damps (in the reference column at the end of a
-    stage: 0.8-1.2 mm/s there against the bed's 0.33-0.39 mm/s). In a steady flow every slice carries the
-    same discharge. ValueError if no slice lies in the range."""
+    slices with z_bottom <= z <= z_top (the bed). Not the mean over the whole lattice, which mixes in the
+    free fluid below the floor and above the bed: a tall column's free fluid rings after a gradient ramp
+    (the reference column at the end of stage 1: 0.77-1.23 mm/s along z there, the bed 0.33-0.39), and
+    the profile's fluid-fraction weighting counts the bed's partly solid cells at less than the mass the
+    lattice carries through them (a steady test column: free fluid 1.594 mm/s, bed 1.050; README). So this
+    is the bed's pore flux, a lower bound of the lattice's throughput, and a steadiness signal that
+    follows the forcing. ValueError if no slice lies in the range."""
     z, q = np.asarray(z, dtype=float), np.asarray(discharge, dtype=float)
     inside = (z >= z_bottom) & (z <= z_top)
     if not inside.any():

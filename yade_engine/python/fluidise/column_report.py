@@ -372,7 +372,7 @@ def figures(series, meta, outdir):
     lattice = [(x, r.get("q_lattice")) for x, r in zip(i_o, rows) if r.get("q_lattice") is not None]
     if lattice:  # the mean over every slice: above the bed's while the free fluid rings (not steady there)
         axes[0].plot([x for x, _ in lattice], [1e3 * q for _, q in lattice], "s--", ms=3, color="0.5",
-                     label="lattice mean (with the free fluid's ringing)")
+                     label="lattice mean (the free fluid mixed in)")
     axes[0].set_xlabel("overall gradient i_o")
     axes[0].set_ylabel("discharge velocity q [mm/s]")
     bed = _bed_series(series, "sigma_zz")

@@ -482,6 +482,12 @@ def sampling(p, dt_lbm):
     return max(1, int(round(p["sample_time"] / dt_lbm))), int(round(p["ramp_time"] / dt_lbm))
 
 
+def ramped(g0, g1, frac):
+    """The gradient a fraction ``frac`` of the way along a stage's ramp from g0 to g1 (a half cosine: a step
+    change rings the weakly compressible lattice)."""
+    return g0 + (g1 - g0) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
+
+
 def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=None, every=None, resumed=None):
     """One stage: seepage G = rho_f g i_o [Pa/m] with the head loss G x head_height (the settled bed
     height) held constant, run until steady or stage_max_time. The gradient moves from the previous
@@ -497,7 +503,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
 
     def apply(frac):
         applied[0] = frac
-        g = G_prev + (G - G_prev) * 0.5 * (1 - math.cos(math.pi * min(1.0, frac)))
+        g = ramped(G_prev, G, frac)
         if g != 0:
             eng.set_seepage(g, 0.0, None, head_height=head_height)
         else:
@@ -727,12 +733,17 @@ def load_dry_state(st, dry):
     print("[column] dry state from %s (%d grains)" % (dry["scene"], len(st.ids)), file=sys.stderr)
 
 
+def add_sieve(st):
+    """The top sieve above the settled bed (a wall of the walls' material at the geometry's z_sieve)."""
+    O.bodies.append(utils.wall((0, 0, st.geometry.z_sieve), axis=2, sense=-1, material=O.materials[1]))
+
+
 def saturate(st, prog):
     """Top sieve above the settled bed, the lattice, the hydrostatic stage, the bed and its layers."""
     p, geo = st.params, st.geometry
     pos, r = grain_arrays(st.ids)
     geo.set_bed_height(fbed.bed_top(pos, r), p["headroom"])  # the settled bed, not the estimate
-    O.bodies.append(utils.wall((0, 0, geo.z_sieve), axis=2, sense=-1, material=O.materials[1]))
+    add_sieve(st)
     O.engines[-1].damping = p["damping_wet"]
     O.engines[-1].gravity = (0, 0, -p["g"])  # the full weight, with the fluid's buoyancy (deposition_buoyancy)
     eng = make_engine(st, dem_step(st, 0.0))
@@ -802,12 +813,12 @@ def restore_compact(st, state_path):
     (save_stage_state): the column rebuilt around
     the saved grains and contacts (the walls, then the top sieve where saturate() put it, so every body
     gets its saved id), the wet engines, and the fluid re-made by spin_up()."""
-    p, geo = st.params, st.geometry
+    p = st.params
     try:
         state = fy.load_state(state_path)
         build_scene(st, lambda material: fy.restore_grains(O, state, material))
         fy.set_friction(O, st.ids, p["mu"], p["mu_wall"])
-        O.bodies.append(utils.wall((0, 0, geo.z_sieve), axis=2, sense=-1, material=O.materials[1]))
+        add_sieve(st)
         engines(p, p["damping_wet"])
         fy.restore_contacts(O, state)
     except ValueError as e:
@@ -838,7 +849,7 @@ def spin_up(st, eng):
     if st.in_stage:  # the gradient coupled_stage() had applied, and its last sample's discharge
         k, frac = st.in_stage["stage"], min(1.0, st.in_stage["applied"])
         G = p["rho_f"] * p["g"] * st.i_o(k)
-        target = row.gradient + (G - row.gradient) * 0.5 * (1 - math.cos(math.pi * frac))
+        target = ramped(row.gradient, G, frac)
         q_saved = st.in_stage["samples"][-1][0] if st.in_stage["samples"] else float("nan")
         after = "stage%d after %d LBM steps" % (k, st.in_stage["done"])
     pos, vel, ang = eng.gather()
@@ -849,7 +860,7 @@ def spin_up(st, eng):
     n_max = int(round(p["stage_max_time"] / eng.dt_lbm))
     while True:
         frac = min(1.0, (done + 0.5 * chunk) / ramp) if ramp > 0 else 1.0
-        g = target * 0.5 * (1 - math.cos(math.pi * frac))
+        g = ramped(0.0, target, frac)
         if g != 0:
             eng.set_seepage(g, 0.0, None, head_height=head)
         else:

@@ -217,7 +217,11 @@ std::vector<Real> LbmSolver::solidFraction() const {
 
 SliceProfiles LbmSolver::sliceProfiles() {
   ensureMacroscopic();
-  return computeSliceProfiles(fields_.grid(), rho_, u_, fields_.psm(), params_.rho0);
+  SliceProfiles out = computeSliceProfiles(fields_.grid(), rho_, u_, fields_.psm(), params_.rho0);
+  const Real perArea = 1 / (params_.rho0 * Real(grid().nx) * grid().ny);
+  out.throughput = detail::sliceMassFlux(sweepInput());
+  for (Real& q : out.throughput) q *= perArea;
+  return out;
 }
 
 void LbmSolver::setPopulations(const Real* data, std::size_t count) {

@@ -116,7 +116,8 @@ public:
   const PsmSlots& psmSlots() const { return fields_.psm(); }
   //! Total solid fraction of every cell (N, may exceed 1 where grains overlap).
   std::vector<Real> solidFraction() const;
-  //! Per z slice: mean excess pressure over the fluid, superficial u_z, porosity (SliceProfiles.hpp).
+  //! Per z slice: mean excess pressure over the fluid, superficial u_z, porosity, the lattice's mass flux
+  //! (throughput; SliceProfiles.hpp).
   SliceProfiles sliceProfiles();
 
   //! Checkpoint: the post-collision populations (Q x N, f[i N + n]) after stepCount() steps. Restoring

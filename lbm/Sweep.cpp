@@ -135,4 +135,28 @@ void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>
   }
 }
 
+std::vector<Real> sliceMassFlux(const SweepInput& in) {
+  const Grid& g = *in.grid;
+  const std::size_t N = g.cells();
+  std::vector<Real> flux(g.nz, 0.0);
+#pragma omp parallel for schedule(static) if (N >= kParallelMinCells)
+  for (int z = 0; z < g.nz; ++z) {
+    Real sum = 0;
+    for (int y = 0; y < g.ny; ++y)
+      for (int x = 0; x < g.nx; ++x) {
+        const std::size_t n = g.index(x, y, z);
+        Pops f;
+        gatherCell(in, x, y, z, f); // pre-collision (streamed) populations of the next step
+        Real pre = 0, post = 0;
+        for (int i = 0; i < Q; ++i) {
+          pre += c[i][2] * f[i];
+          post += c[i][2] * in.src[std::size_t(i) * N + n]; // post-collision populations of the last step
+        }
+        sum += 0.5 * (pre + post);
+      }
+    flux[z] = sum;
+  }
+  return flux;
+}
+
 } // namespace lbm::detail

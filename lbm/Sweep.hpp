@@ -50,4 +50,13 @@ SweepResult streamCollide(const SweepInput& in, std::vector<std::vector<Real>>& 
 //! the next step() starts from (stream of the current src, without collision). u is SoA (3 N).
 void macroscopic(const SweepInput& in, std::vector<Real>& rho, std::vector<Real>& u);
 
+//! The lattice's mass flux along z through each z slice k: the mass crossing the slice's lower and upper
+//! faces in the streaming of the current src (the one macroscopic() reports the result of), averaged over
+//! the two faces. Computed as the slice sum of (j_post + j_pre) / 2, j_post = sum_i c_iz f*_i of src and
+//! j_pre that of the streamed populations: each population counts once at the face it crosses, and one
+//! bounced back at a lateral wall crosses none (its two terms cancel). Exact in any state; in a steady
+//! flow the same in every slice (mass conservation). u = (j_pre + F / 2) / rho instead leaves out the
+//! half of the solid operators' momentum, which in a partly solid PSM cell is not small.
+std::vector<Real> sliceMassFlux(const SweepInput& in);
+
 } // namespace lbm::detail

@@ -119,10 +119,10 @@ CaseResult zickHomsy(Real c, Real diameterCells, CollisionModel model, Real tau,
   LbmSolver s(p);
   const Real pos[3] = {L / 2.0, L / 2.0, L / 2.0}, vel[3] = {0, 0, 0}, rad[1] = {a};
   s.setParticles(1, pos, vel, nullptr, rad);
-  auto superficial = [&] {
+  auto superficial = [&] { // the volume flux per unit area: the lattice's mass flux (the weighted u_z undercounts it)
     const SliceProfiles prof = s.sliceProfiles();
     Real q = 0;
-    for (Real v : prof.superficialVelocity) q += v / L;
+    for (Real v : prof.throughput) q += v / L;
     return q;
   };
   CaseResult r;

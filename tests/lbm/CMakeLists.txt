@@ -7,7 +7,7 @@ fluidise_add_gtest(lbm_unit_tests
   LIBS lbm lbm_vtk lbm_cases
   LABELS "unit;lbm")
 fluidise_add_gtest(lbm_physics_tests
-  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp OpenBoundaryTest.cpp PsmPlugTest.cpp RemapToleranceTest.cpp
+  SOURCES FrameInvarianceTest.cpp PoiseuilleTest.cpp OpenBoundaryTest.cpp PsmPlugTest.cpp RemapToleranceTest.cpp ThroughputTest.cpp
           ZickHomsyTest.cpp
   LIBS lbm lbm_cases
   LABELS "lbm;physics")

@@ -2,8 +2,9 @@
 // Drag on a simple cubic array of spheres against Zick & Homsy (1982): K = 4.292 at c = 0.125 and
 // K = 15.4 at c = 0.343 (DESIGN.md), K = g L^3 / (6 pi mu a U). Issue target: within 5 % at 16 cells
 // per diameter with TRT (magic 3/16). Measured at tau = 0.8 (16 cells per diameter):
-//   solid operator Eq. 33 (SolidEquilibrium): c = 0.125 see output, c = 0.343 -2.4 %  -> asserted (5 %)
-//   solid operator Eq. 28 (NobleTorczynski, the default): -3.8 % and -10.1 %           -> recorded
+//   solid operator Eq. 33 (SolidEquilibrium): c = 0.125 -0.5 %, c = 0.343 -3.1 %        -> asserted (5 %)
+//   solid operator Eq. 28 (NobleTorczynski, the default): -4.1 % and -12.4 %           -> recorded
+// (U: the lattice's mass flux per unit area, SliceProfiles::throughput, since session 9.)
 // The BGK tau-dependence is recorded too (DESIGN.md: BGK's PSM permeability depends on tau).
 #include <gtest/gtest.h>
 

@@ -333,6 +333,16 @@ snapshot::Fluid Coupler::fluidProfile() const {
     return f;
 }
 
+std::vector<double> Coupler::throughput() const {
+    Impl& d = *impl_;
+    const FluidThreads threads(d.p.threads);
+    const lbm::SliceProfiles s = d.solver.sliceProfiles();
+    std::vector<double> q;
+    q.reserve(s.throughput.size());
+    for (lbm::Real t : s.throughput) q.push_back(d.units.velocityToSI(t));
+    return q;
+}
+
 snapshot::FluidField Coupler::fluidField() const {
     Impl& d = *impl_;
     const FluidThreads threads(d.p.threads);

@@ -124,6 +124,11 @@ public:
 
     //! Horizontal-slice profile: mean excess pressure over each slice's fluid, superficial velocity u_z.
     snapshot::Fluid fluidProfile() const;
+    //! The discharge per slice [m/s] at fluidProfile()'s profile_z: the lattice's mass flux along z through
+    //! the slice over rho_f and its area (lbm::SliceProfiles::throughput). The same in every slice of a steady
+    //! flow; the discharge of Darcy's law. fluidProfile()'s discharge velocity, the fluid-fraction-weighted
+    //! u_z, is lower in the bed's partly solid cells (the pore flux of their fluid).
+    std::vector<double> throughput() const;
 
     //! The lattice's 3D fields (SI, single precision, snapshot /fluid/field order: z fastest): fluid velocity
     //! [m/s], excess pressure [Pa] (the same quantity as fluidProfile(): with the seepage's mean gradient

@@ -270,6 +270,8 @@ PYBIND11_MODULE(_fluidise, m) {
                  d["z"] = py::array_t<double>(f.profileZ.size(), f.profileZ.data());
                  d["pressure"] = py::array_t<double>(f.pressure.size(), f.pressure.data());
                  d["discharge_velocity"] = py::array_t<double>(f.dischargeVelocity.size(), f.dischargeVelocity.data());
+                 const std::vector<double> q = c.throughput();
+                 d["throughput"] = py::array_t<double>(q.size(), q.data());
                  return d;
              })
         .def("fluid_field", [](const Coupler& c) { return fieldDict(c.fluidField()); },

@@ -184,6 +184,22 @@ TEST(Coupler, SeepageMomentumBalanceInsideAndAboveTheForcedLayers) {
         // gradient over one cell.
         const snapshot::Fluid f = c.fluidProfile();
         EXPECT_NEAR((f.pressure.front() - f.pressure.back()) / (G * H), 1.0, 0.02);
+        // The discharge per slice (Coupler::throughput, lbm::SliceProfiles::throughput): the same in every
+        // slice of the steady flow (mass conservation; 1e-3, the same unconverged tail), the sphere's
+        // slices included, where the fluid-fraction-weighted discharge velocity is lower; and in m/s: in the
+        // slices clear of the sphere it equals the discharge velocity to rho / rho_f (5e-3: the lattice
+        // density varies by ~Ma^2 = 1 % at Mach 0.1; measured at most 0.21 %).
+        const std::vector<double> q = c.throughput();
+        ASSERT_EQ(q.size(), f.profileZ.size());
+        ASSERT_GT(q.front(), 0.0);
+        const int sphereSlice = int(zc / 0.5e-3);
+        EXPECT_LT(f.dischargeVelocity[sphereSlice], 0.99 * q[sphereSlice]) << "sphere at z = " << zc;
+        for (std::size_t k = 0; k < q.size(); ++k) {
+            EXPECT_NEAR(q[k] / q.front(), 1.0, 1e-3) << "slice " << k << ", sphere at z = " << zc;
+            if (std::abs(f.profileZ[k] - zc) > s.radius + 0.5e-3) {
+                EXPECT_NEAR(f.dischargeVelocity[k] / q[k], 1.0, 5e-3) << "slice " << k << ", sphere at z = " << zc;
+            }
+        }
     }
     Coupler c(p);
     EXPECT_THROW(c.setSeepage(G, 0.006, 0.001), std::invalid_argument);

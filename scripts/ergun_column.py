@@ -7,7 +7,8 @@ usage: yade -n -x scripts/ergun_column.py [OUTDIR] [--quick] [--models trt:0.56:
 A polydisperse bed is deposited by gravity in YADE (periodic laterally, floor wall), then frozen. The
 PSM fluid (periodic x, y; pressure inlet at the bottom, outlet at the top) is driven by several
 pressure drops (a few per cent of the lattice density), for both collision models and several tau. For each run: the superficial velocity U
-(mean discharge over the bed slices), the pressure gradient inside the bed (least-squares slope of the
+(mean discharge over the bed slices: U the fluid-weighted one, U_throughput the lattice's mass flux,
+the discharge of Darcy's law, which the weighted one undercounts in partly solid cells), the pressure gradient inside the bed (least-squares slope of the
 slice pressure over the middle 60 % of the bed, away from the faces), and Ergun's gradient at the
 bed's porosity n and Sauter-mean diameter d32:
     -dp/dz = 150 mu U (1-n)^2 / (n^3 d32^2) + 1.75 rho U^2 (1-n) / (n^3 d32).
@@ -133,19 +134,20 @@ def run(ids, top, collision, tau, op, drho):
                        tau=tau, collision=collision, solid_operator=op, torque=False, bodies=ids,
                        gravity=(0, 0, 0))
     t0 = time.time()
-    u_prev, u = None, None
+    u_prev, u, u_through = None, None, None
     while eng.coupler.lbm_step < P["max_steps"]:
         eng.exchange(lbm_steps=200)
         prof = eng.fluid_profile()
         z = np.asarray(prof["z"])
         inside = (z > P["clear"] + 0.2 * bed_h) & (z < top - 0.2 * bed_h)
         u = float(np.mean(np.asarray(prof["discharge_velocity"])[inside]))
+        u_through = float(np.mean(np.asarray(prof["throughput"])[inside]))
         if u_prev is not None and abs(u - u_prev) <= P["steady_tol"] * abs(u):
             break
         u_prev = u
     slope = -np.polyfit(z[inside], np.asarray(prof["pressure"])[inside], 1)[0]
     return dict(collision=collision, tau=tau, operator=op, drho=drho, gradient=gradient, dx=dx, lbm_steps=eng.coupler.lbm_step,
-                U=u, dpdz=slope, mach=eng.coupler.max_mach(), wall=time.time() - t0)
+                U=u, U_throughput=u_through, dpdz=slope, mach=eng.coupler.max_mach(), wall=time.time() - t0)
 
 
 def main():
@@ -177,13 +179,18 @@ def main():
         for drho in P["lattice_drho"]:
             r = run(ids, top, collision, tau, op, drho)
             U = r["U"]
-            ergun = 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
+
+            def ergun_at(U):
+                return 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
+            ergun, ergun_t = ergun_at(U), ergun_at(r["U_throughput"])
             r.update(porosity=n, d32=d32, ergun_dpdz=ergun, error=(r["dpdz"] - ergun) / ergun,
+                     ergun_dpdz_throughput=ergun_t, error_throughput=(r["dpdz"] - ergun_t) / ergun_t,
                      re=U * d32 / (P["nu"] * (1 - n)))
             rows.append(r)
             print("[ergun] %(collision)s %(operator)s tau %(tau).2f i %(gradient).3g (drho %(drho).3f): U %(U).4g m/s, -dp/dz %(dpdz).4g Pa/m vs "
-                  "Ergun %(ergun_dpdz).4g (%(error)+.1f %%), Re %(re).2f, %(lbm_steps)d steps, wall %(wall).0f s"
-                  % dict(r, error=100 * r["error"]), file=sys.stderr, flush=True)
+                  "Ergun %(ergun_dpdz).4g (%(error)+.1f %%); throughput %(U_throughput).4g m/s, Ergun %(ergun_dpdz_throughput).4g "
+                  "(%(error_throughput)+.1f %%); Re %(re).2f, %(lbm_steps)d steps, wall %(wall).0f s"
+                  % dict(r, error=100 * r["error"], error_throughput=100 * r["error_throughput"]), file=sys.stderr, flush=True)
     tmp = os.path.join(out, "ergun_table.csv.tmp")
     with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -197,8 +204,10 @@ def main():
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for collision, tau, op in models:
         rr = [r for r in rows if r["collision"] == collision and r["tau"] == tau and r["operator"] == op]
-        ax.plot([r["U"] * 1e3 for r in rr], [r["dpdz"] for r in rr], "o-", label="%s %s tau %.2f" % (collision, op, tau))
-    umax = max(r["U"] for r in rows) * 1.1
+        ax.plot([r["U"] * 1e3 for r in rr], [r["dpdz"] for r in rr], "o-", label="%s %s tau %.2f, fluid-weighted U" % (collision, op, tau))
+        ax.plot([r["U_throughput"] * 1e3 for r in rr], [r["dpdz"] for r in rr], "s--",
+                label="%s %s tau %.2f, throughput" % (collision, op, tau))
+    umax = max(r["U_throughput"] for r in rows) * 1.1
     uu = np.linspace(0, umax, 50)
     ax.plot(uu * 1e3, 150 * mu * uu * (1 - n) ** 2 / (n ** 3 * d32 ** 2)
             + 1.75 * P["rho_f"] * uu ** 2 * (1 - n) / (n ** 3 * d32), "k--", label="Ergun (150, 1.75)")
@@ -210,10 +219,12 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "ergun.png.tmp.png"), dpi=110)
     os.replace(os.path.join(out, "ergun.png.tmp.png"), os.path.join(out, "ergun.png"))
-    print("collision,operator,tau,gradient,U_m_per_s,dpdz_Pa_per_m,ergun_Pa_per_m,error_pct,re,lbm_steps,wall_s")
+    print("collision,operator,tau,gradient,U_m_per_s,U_throughput_m_per_s,dpdz_Pa_per_m,ergun_Pa_per_m,error_pct,"
+          "error_throughput_pct,re,lbm_steps,wall_s")
     for r in rows:
-        print("%s,%s,%.2f,%.4g,%.5g,%.5g,%.5g,%+.1f,%.2f,%d,%.0f" % (r["collision"], r["operator"], r["tau"], r["gradient"], r["U"], r["dpdz"],
-              r["ergun_dpdz"], 100 * r["error"], r["re"], r["lbm_steps"], r["wall"]))
+        print("%s,%s,%.2f,%.4g,%.5g,%.5g,%.5g,%.5g,%+.1f,%+.1f,%.2f,%d,%.0f" % (
+            r["collision"], r["operator"], r["tau"], r["gradient"], r["U"], r["U_throughput"], r["dpdz"], r["ergun_dpdz"],
+            100 * r["error"], 100 * r["error_throughput"], r["re"], r["lbm_steps"], r["wall"]))
 
 
 main()

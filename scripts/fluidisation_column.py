@@ -466,12 +466,17 @@ def wet_step(st, eng):
 
 
 def discharges(eng):
-    """(the bed's superficial velocity, the mean over every slice of the lattice) [m/s]: the first
-    (fluidise.bed.bed_discharge, floor to bed top) is the stage's discharge; the second, which runs
-    before session 8 reported, mixes in the free fluid (its ringing, and the profile's weighting)."""
+    """(the bed's fluid-weighted discharge, the mean over every slice of the lattice, the bed's throughput)
+    [m/s]. The first (fluidise.bed.bed_discharge of the profile's discharge velocity, floor to bed top) is
+    the stage's q and the steady test's signal (every run since session 8); the second, which runs before
+    session 8 reported, mixes in the free fluid; the third, the same mean of the lattice's mass flux per
+    slice (Coupler.throughput: the same in every slice of a steady flow), is the discharge of Darcy's law:
+    the weighted one undercounts what the lattice carries through the bed's partly solid cells."""
     f = eng.fluid_profile()
     q = np.asarray(f["discharge_velocity"])
-    return fbed.bed_discharge(f["z"], q, 0.0, eng.bed_top()), float(np.mean(q))
+    top = eng.bed_top()
+    return (fbed.bed_discharge(f["z"], q, 0.0, top), float(np.mean(q)),
+            fbed.bed_discharge(f["z"], f["throughput"], 0.0, top))
 
 
 def sampling(p, dt_lbm):
@@ -536,7 +541,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         elif applied[0] < 1.0:  # past the ramp: the full gradient (the ramp's last chunk had its midpoint's)
             apply(1.0)
         eng.advance(chunk)
-        q, q_lattice = discharges(eng)
+        q, q_lattice, q_throughput = discharges(eng)
         v = float(np.mean(np.linalg.norm(eng.gather()[1], axis=1)))  # mean grain speed
         ma_max = max(ma_max, eng.coupler.max_mach())
         win.add(q=q, v=v)
@@ -563,7 +568,7 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         ov = fy.contact_state(O, st.ids)["overlap_d"]
     st.dt_dem = O.dt
     return StageRow(stage=name, i_o_target=i_o, gradient=G, time=O.time, stage_time=O.time - t0,
-                    lbm_steps=eng.coupler.lbm_step, q=q, q_lattice=q_lattice, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
+                    lbm_steps=eng.coupler.lbm_step, q=q, q_lattice=q_lattice, q_throughput=q_throughput, v_mean=v, bed_top=eng.bed_top(), steady=bool(steady),
                     mach_max=ma_max, dt_dem=O.dt, n_sub=eng.n_sub,
                     overlap_max_d=float(ov.max()) if len(ov) else 0.0,
                     overlap_mean_d=float(ov.mean()) if len(ov) else 0.0, wall=wall, wall_lbm=ct["lbm"],

@@ -233,6 +233,8 @@ class StageRow:
     wall_dem_other: float
     cpu: float = 0.0         # process CPU time over the stage [s] (all threads)
     q_lattice: float = None  # the mean discharge over every slice of the lattice, free fluid included [m/s]
+    q_throughput: float = None  # the lattice's mass flux through the bed's slices over rho_f A [m/s]: the
+    #                             discharge of Darcy's law (q, fluid-weighted, undercounts it; runs before session 9: None)
 
 
 STAGE_KEYS = [f.name for f in fields(StageRow)]

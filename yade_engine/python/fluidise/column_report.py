@@ -96,18 +96,26 @@ def lifted_off(series):
 
 def flow_curve(meta):
     """Darcy conductivity K = q / i [m/s] from the stages below Terzaghi's i_cr (least squares through
-    the origin) and Kozeny-Carman's and Ergun's at the bed's porosity and Sauter diameter."""
+    the origin) and Kozeny-Carman's and Ergun's at the bed's porosity and Sauter diameter. q is the bed's
+    throughput (the lattice's mass flux, StageRow.q_throughput) where every such stage has it, else the
+    fluid-weighted discharge (runs before session 9), which undercounts the flow through partly solid cells;
+    ``discharge`` names which, and K_darcy_weighted is the weighted discharge's K in either case."""
     from . import bed as fbed
     rows = meta["rows"]
     pre = [r for r in rows[1:] if r["i_o_target"] < meta["i_cr_terzaghi"]]
     if not pre:
         return None
-    k, dev = fbed.darcy_conductivity([r["i_o_target"] for r in pre], [r["q"] for r in pre])
+    i_o = [r["i_o_target"] for r in pre]
+    through = all(r.get("q_throughput") is not None for r in pre)
+    k, dev = fbed.darcy_conductivity(i_o, [r["q_throughput"] if through else r["q"] for r in pre])
+    k_weighted = fbed.darcy_conductivity(i_o, [r["q"] for r in pre])[0]
     n, d32 = meta["porosity"], meta["bed"]["d32"]
     nu, g = meta["params"]["nu_f"], meta["params"]["g"]
     kc = fbed.kozeny_carman_conductivity(n, d32, nu, g)
-    return dict(K_darcy=k, K_darcy_max_deviation=dev, K_kozeny_carman=kc, K_ergun=fbed.ergun_conductivity(n, d32, nu, g),
-                K_ratio_kozeny_carman=k / kc, stages=len(pre))
+    ke = fbed.ergun_conductivity(n, d32, nu, g)
+    return dict(K_darcy=k, K_darcy_max_deviation=dev, K_kozeny_carman=kc, K_ergun=ke, K_ratio_kozeny_carman=k / kc,
+                K_ratio_ergun=k / ke, K_darcy_weighted=k_weighted,
+                discharge="throughput" if through else "fluid-weighted", stages=len(pre))
 
 
 def _interior_s2(series):
@@ -150,7 +158,8 @@ def summary(series, meta, paper):
         onset_stage=meta["rows"][s]["stage"] if s is not None else None,
         onset_i_o=meta["rows"][s]["i_o_target"] if s is not None else None,
         i_cr_ratio=(on["i_cr"] / meta["i_cr_terzaghi"]) if on["i_cr"] else None,
-        stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], steady=r["steady"],
+        stages=[dict(stage=r["stage"], i_o=r["i_o_target"], q_m_per_s=r["q"], q_throughput_m_per_s=r.get("q_throughput"),
+                     steady=r["steady"],
                      time_s=r["stage_time"], bed_top_m=r["bed_top"], n_sub=r.get("n_sub"),
                      wall_s=r["wall"], **_bed_state(series, k)) for k, r in enumerate(meta["rows"])],
         partial=meta.get("partial"), i_cr_so_far=on["i_cr_so_far"], lifted_off=lifted_off(series),
@@ -228,10 +237,13 @@ def summary_text(sm):
     ]
     fl = sm["flow"]
     if fl:
-        lines.append("flow curve below i_cr (%d stages): Darcy K = %.4g mm/s (points within %.1f %% of the line); "
-                     "Kozeny-Carman %.4g mm/s (ratio %.3f), Ergun %.4g mm/s"
-                     % (fl["stages"], 1e3 * fl["K_darcy"], 100 * fl["K_darcy_max_deviation"], 1e3 * fl["K_kozeny_carman"],
-                        fl["K_ratio_kozeny_carman"], 1e3 * fl["K_ergun"]))
+        lines.append("flow curve below i_cr (%d stages, the bed's %s discharge): Darcy K = %.4g mm/s (points within "
+                     "%.1f %% of the line; %.4g mm/s from the fluid-weighted discharge); Kozeny-Carman %.4g mm/s "
+                     "(ratio %.3f), Ergun %.4g mm/s (ratio %.3f)"
+                     % (fl["stages"], fl.get("discharge", "fluid-weighted"), 1e3 * fl["K_darcy"],
+                        100 * fl["K_darcy_max_deviation"], 1e3 * fl.get("K_darcy_weighted", fl["K_darcy"]),
+                        1e3 * fl["K_kozeny_carman"], fl["K_ratio_kozeny_carman"], 1e3 * fl["K_ergun"],
+                        fl["K_darcy"] / fl["K_ergun"]))
     tm = sm["timing"]
     lines += [
         "largest grain overlap %.3g d; DEM steps per LBM step %s; wall time %.0f s (dry %.0f s, coupled %.0f s: "
@@ -368,7 +380,11 @@ def figures(series, meta, outdir):
     rows = meta["rows"]
     i_o = [r["i_o_target"] for r in rows]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
-    axes[0].plot(i_o, [1e3 * r["q"] for r in rows], "o-", label="through the bed")
+    through = [(x, r.get("q_throughput")) for x, r in zip(i_o, rows) if r.get("q_throughput") is not None]
+    if through:  # the lattice's mass flux: the discharge of Darcy's law
+        axes[0].plot([x for x, _ in through], [1e3 * q for _, q in through], "o-", label="throughput of the bed")
+    axes[0].plot(i_o, [1e3 * r["q"] for r in rows], "^-" if through else "o-", ms=4,
+                 label="the bed's fluid-weighted discharge")
     lattice = [(x, r.get("q_lattice")) for x, r in zip(i_o, rows) if r.get("q_lattice") is not None]
     if lattice:  # the mean over every slice: above the bed's while the free fluid rings (not steady there)
         axes[0].plot([x for x, _ in lattice], [1e3 * q for _, q in lattice], "s--", ms=3, color="0.5",

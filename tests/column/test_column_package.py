@@ -45,6 +45,12 @@ ref = 9.81 / 1e-6 * (0.36e-3) ** 2 * 0.4 ** 3 / (180 * 0.6 ** 2)
 check(abs(k / ref - 1) < 1e-12 and abs(bed.ergun_conductivity(0.4, 0.36e-3, 1e-6) / k - 180 / 150) < 1e-12,
       "Kozeny-Carman K = %.4g m/s, Ergun 180/150 of it" % k)
 
+# Mehta & Hawley's wall factor A_w = 1 + 2 d / (3 D (1 - n)): d / D = 0.1 at n = 0.4 gives 1 + 0.2 / 1.8
+# (the formula, 1e-12); an unbounded bed (D -> infinity) gives 1.
+aw = bed.wall_factor(0.4, 0.1e-3, 1e-3)
+check(abs(aw - (1 + 0.2 / 1.8)) < 1e-12 and abs(bed.wall_factor(0.4, 0.1e-3, 1e3) - 1) < 1e-6,
+      "Mehta-Hawley wall factor %.4f at d/D 0.1, n 0.4" % aw)
+
 # Darcy fit through the origin: exact on q = K i; the deviation reports the worst point.
 K, dev = bed.darcy_conductivity([0.0, 0.2, 0.4, 0.6], [0.0, 2e-4, 4e-4, 6e-4])
 check(abs(K - 1e-3) < 1e-15 and dev < 1e-12, "Darcy K of an exact line (K = %.3g m/s)" % K)

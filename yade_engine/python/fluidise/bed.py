@@ -8,7 +8,8 @@
 - ``layer_plan``: how many slabs of at least ``rev_dmax`` d_max fit above the excluded boundary layer
   (the REV rule of Haq et al. 2023, section 3.2).
 - ``darcy_conductivity``, ``kozeny_carman_conductivity``, ``ergun_conductivity``: the flow curve's
-  hydraulic conductivity against the classical estimates at the bed's porosity.
+  hydraulic conductivity against the classical estimates at the bed's porosity; ``wall_factor``, the
+  Mehta-Hawley correction of Ergun's viscous term for the column's walls.
 - ``bed_discharge``: the discharge through the bed, the mean over the lattice's slices inside it.
 """
 import math
@@ -60,6 +61,14 @@ def ergun_conductivity(n, d, nu, g=9.81):
     """The same from the viscous term of Ergun's equation (150 instead of 180; its inertial term is
     negligible at the column's Re < 0.1)."""
     return kozeny_carman_conductivity(n, d, nu, g, constant=150.0)
+
+
+def wall_factor(n, d, width):
+    """Mehta & Hawley's (1969) wall factor A_w = 1 + 2 d / (3 D (1 - n)) of a packed bed of Sauter
+    diameter d in a duct of hydraulic diameter D (a square column of side L: D = L, the same wetted wall per
+    volume as a pipe of that diameter): the walls' extra surface raises Ergun's viscous term by A_w^2, so
+    ergun_conductivity(...) / A_w^2 is Ergun's K with the walls (laterally periodic beds: A_w = 1)."""
+    return 1.0 + 2.0 * d / (3.0 * width * (1.0 - n))
 
 
 def bed_discharge(z, discharge, z_bottom, z_top):

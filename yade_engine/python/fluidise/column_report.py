@@ -113,8 +113,10 @@ def flow_curve(meta):
     nu, g = meta["params"]["nu_f"], meta["params"]["g"]
     kc = fbed.kozeny_carman_conductivity(n, d32, nu, g)
     ke = fbed.ergun_conductivity(n, d32, nu, g)
+    aw = fbed.wall_factor(n, d32, meta["geometry"]["L"]) if "geometry" in meta else None
     return dict(K_darcy=k, K_darcy_max_deviation=dev, K_kozeny_carman=kc, K_ergun=ke, K_ratio_kozeny_carman=k / kc,
-                K_ratio_ergun=k / ke, K_darcy_weighted=k_weighted,
+                K_ratio_ergun=k / ke, K_darcy_weighted=k_weighted, wall_factor=aw,
+                K_ratio_ergun_walls=k * aw * aw / ke if aw else None,
                 discharge="throughput" if through else "fluid-weighted", stages=len(pre))
 
 
@@ -239,11 +241,13 @@ def summary_text(sm):
     if fl:
         lines.append("flow curve below i_cr (%d stages, the bed's %s discharge): Darcy K = %.4g mm/s (points within "
                      "%.1f %% of the line; %.4g mm/s from the fluid-weighted discharge); Kozeny-Carman %.4g mm/s "
-                     "(ratio %.3f), Ergun %.4g mm/s (ratio %.3f)"
+                     "(ratio %.3f), Ergun %.4g mm/s (ratio %.3f%s)"
                      % (fl["stages"], fl.get("discharge", "fluid-weighted"), 1e3 * fl["K_darcy"],
                         100 * fl["K_darcy_max_deviation"], 1e3 * fl.get("K_darcy_weighted", fl["K_darcy"]),
                         1e3 * fl["K_kozeny_carman"], fl["K_ratio_kozeny_carman"], 1e3 * fl["K_ergun"],
-                        fl["K_darcy"] / fl["K_ergun"]))
+                        fl["K_darcy"] / fl["K_ergun"],
+                        "; %.3f against Ergun with Mehta-Hawley's wall factor %.3f" % (fl["K_ratio_ergun_walls"], fl["wall_factor"])
+                        if fl.get("wall_factor") else ""))
     tm = sm["timing"]
     lines += [
         "largest grain overlap %.3g d; DEM steps per LBM step %s; wall time %.0f s (dry %.0f s, coupled %.0f s: "

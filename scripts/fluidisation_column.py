@@ -548,7 +548,8 @@ def coupled_stage(st, eng, name, i_o, prog, head_height=None, G_prev=0.0, save=N
         t = O.time - t0
         steady = t >= p["stage_min_time"] and done + chunk >= ramp and win.steady()
         prog.update(O.iter, O.time, done=t, total=p["stage_max_time"],
-                    extra="q=%.3g m/s v=%.3g m/s Ma=%.3f n_sub=%d" % (q, v, eng.coupler.max_mach(), eng.n_sub))
+                    extra="q=%.3g m/s (throughput %.3g) v=%.3g m/s Ma=%.3f n_sub=%d"
+                    % (q, q_throughput, v, eng.coupler.max_mach(), eng.n_sub))
         if steady or t >= p["stage_max_time"]:
             break
         dt = wet_step(st, eng)

@@ -17,12 +17,7 @@ TEST(PsmPlug, SolidPlugStopsTheFlow) {
   // The superposition operator (Eq. 29) is not impermeable at B = 1 (its (1 - omega) f_neq term passes
   // through): its steady leak is recorded, not asserted.
   for (SolidOperator op : {SolidOperator::NobleTorczynski, SolidOperator::SolidEquilibrium, SolidOperator::Superposition}) {
-    SolverParams p;
-    p.nx = p.ny = 6;
-    p.nz = 10;
-    p.tau = 0.7;
-    p.face(Face::XMin).kind = p.face(Face::XMax).kind = BoundaryKind::Wall;
-    p.bodyForce[2] = 1e-5;
+    SolverParams p = test::channelParams(6, 10, 0.7, 1e-5);
     p.solidOperator = op;
     LbmSolver open(p), plugged(p);
     std::vector<Real> eps(plugged.grid().cells(), 0.0);

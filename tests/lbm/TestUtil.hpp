@@ -18,6 +18,17 @@ inline int runToSteadyState(LbmSolver& s, int every, int maxSteps, Real tol) {
   return cases::runToSteadyVelocity(s, every, maxSteps, tol);
 }
 
+//! A body-force channel along z: walls on x, periodic y and z, nx = ny = n, force fz on every cell.
+inline SolverParams channelParams(int n, int nz, Real tau, Real fz) {
+  SolverParams p;
+  p.nx = p.ny = n;
+  p.nz = nz;
+  p.tau = tau;
+  p.face(Face::XMin).kind = p.face(Face::XMax).kind = BoundaryKind::Wall;
+  p.bodyForce[2] = fz;
+  return p;
+}
+
 //! Relative L2 norm sqrt(sum (a - b)^2 / sum b^2).
 inline Real relativeL2(const std::vector<Real>& a, const std::vector<Real>& b) {
   Real num = 0, den = 0;

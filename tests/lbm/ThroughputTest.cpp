@@ -14,14 +14,9 @@ namespace {
 //! A body-force channel (walls on x, periodic y and z) with a porous middle: random fixed solid fractions
 //! in layers 5-10 and, inside them, four resting spheres (PSM slots with particle ids).
 LbmSolver porousChannel(SolidOperator op, CollisionModel model) {
-  SolverParams p;
-  p.nx = p.ny = 8;
-  p.nz = 16;
-  p.tau = 0.8;
+  SolverParams p = test::channelParams(8, 16, 0.8, 1e-5);
   p.collision = model;
   p.solidOperator = op;
-  p.face(Face::XMin).kind = p.face(Face::XMax).kind = BoundaryKind::Wall;
-  p.bodyForce[2] = 1e-5;
   LbmSolver s(p);
   const Grid& g = s.grid();
   std::vector<Real> eps(g.cells(), 0.0);
@@ -97,13 +92,7 @@ TEST(Throughput, EmptyChannelEqualsTheSuperficialVelocity) {
   // Without solid, in a steady flow, throughput = sum rho u_z / (rho0 A) and superficialVelocity =
   // sum u_z / A: equal to the density's deviation from rho0 (< 1e-4 here). (While the flow accelerates they
   // differ by the half step's force F / 2, which u includes and the streaming has not yet carried.)
-  SolverParams p;
-  p.nx = p.ny = 6;
-  p.nz = 8;
-  p.tau = 0.8;
-  p.face(Face::XMin).kind = p.face(Face::XMax).kind = BoundaryKind::Wall;
-  p.bodyForce[2] = 1e-5;
-  LbmSolver s(p);
+  LbmSolver s(test::channelParams(6, 8, 0.8, 1e-5));
   test::runToSteadyState(s, 100, 20000, 1e-9);
   const SliceProfiles prof = s.sliceProfiles();
   for (std::size_t k = 0; k < prof.z.size(); ++k)

@@ -130,9 +130,13 @@ if [ ! -f "$out/summary.json" ]; then
   fi
 fi
 [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true
-tmp="$docs.tmp.$$"
+# The final report replaces the report's own files in DOCS, and the carried copy and the partial report,
+# which a finished run makes obsolete; whatever else DOCS holds (its dry state, notes, earlier runs'
+# reports) stays. Each piece is written to a temporary name and renamed.
+tmp="$docs.report.$$"
 keep_report "$out" "$tmp"
-[ -d "$docs/dry" ] && cp -r "$docs/dry" "$tmp/dry"
-rm -rf "$docs"
-mv "$tmp" "$docs"
+mkdir -p "$docs"
+rm -rf "$docs/carry" "$docs/partial" "$docs/figures"
+for f in "$tmp"/*; do mv -f "$f" "$docs/"; done
+rmdir "$tmp"
 echo "[reference] done: $out; summary, tables and figures in $docs" >&2

@@ -175,13 +175,14 @@ def main():
     print("[ergun] bed of %d grains, height %.2f mm, porosity %.4f (middle 60 %%), d32 %.3f mm"
           % (len(ids), bed_h * 1e3, n, d32 * 1e3), file=sys.stderr, flush=True)
     rows = []
+
+    def ergun_at(U):  # Ergun's -dp/dz [Pa/m] at superficial velocity U [m/s] (array or number)
+        return 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
+
     for collision, tau, op in models:
         for drho in P["lattice_drho"]:
             r = run(ids, top, collision, tau, op, drho)
             U = r["U"]
-
-            def ergun_at(U):
-                return 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
             ergun, ergun_t = ergun_at(U), ergun_at(r["U_throughput"])
             r.update(porosity=n, d32=d32, ergun_dpdz=ergun, error=(r["dpdz"] - ergun) / ergun,
                      ergun_dpdz_throughput=ergun_t, error_throughput=(r["dpdz"] - ergun_t) / ergun_t,
@@ -209,8 +210,7 @@ def main():
                 label="%s %s tau %.2f, throughput" % (collision, op, tau))
     umax = max(r["U_throughput"] for r in rows) * 1.1
     uu = np.linspace(0, umax, 50)
-    ax.plot(uu * 1e3, 150 * mu * uu * (1 - n) ** 2 / (n ** 3 * d32 ** 2)
-            + 1.75 * P["rho_f"] * uu ** 2 * (1 - n) / (n ** 3 * d32), "k--", label="Ergun (150, 1.75)")
+    ax.plot(uu * 1e3, ergun_at(uu), "k--", label="Ergun (150, 1.75)")
     ax.set_xlabel("superficial velocity U [mm/s]")
     ax.set_ylabel("-dp/dz in the bed [Pa/m]")
     ax.set_title("fixed bed, n = %.3f, d32 = %.2f mm" % (n, d32 * 1e3))

@@ -47,9 +47,10 @@ for preset, needle in (("paper", "preset paper: 17607 grains"), ("reference", "p
     if not ok:
         failures.append("--preset " + preset)
         print(err[-2000:])
-# A stale copy of the package in the tree's build/python (the source changed, cmake not run since): refused
-# before anything is written. On a scratch tree (the script, the built package, a changed source), run
-# without $PYTHONPATH so that the script imports the tree's copy.
+# A stale copy of the package in a build's python/ (the source changed, cmake not run since): refused
+# before anything is written. On a scratch tree (the script, a build directory holding the built package
+# and a CMakeCache.txt naming the tree as its source, a changed source), run without $PYTHONPATH so that
+# the script imports the tree's copy.
 tree = os.path.join(scratch, "tree")
 pkg = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "yade_engine", "python", "fluidise")
 import fluidise  # noqa: E402  (the built package, from $PYTHONPATH)
@@ -58,6 +59,8 @@ shutil.copytree(os.path.dirname(fluidise.__file__), os.path.join(tree, "build", 
 shutil.copytree(pkg, os.path.join(tree, "yade_engine", "python", "fluidise"), ignore=shutil.ignore_patterns("__pycache__"))
 with open(os.path.join(tree, "yade_engine", "python", "fluidise", "steady.py"), "a") as f:
     f.write("# changed after the build\n")
+with open(os.path.join(tree, "build", "CMakeCache.txt"), "w") as f:
+    f.write("CMAKE_HOME_DIRECTORY:INTERNAL=%s\n" % tree)
 os.makedirs(os.path.join(tree, "scripts"))
 shutil.copy(script, os.path.join(tree, "scripts"))
 out = os.path.join(scratch, "stale")

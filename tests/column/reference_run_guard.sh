@@ -26,15 +26,15 @@ fi
 # (summary.json in OUT) is then only copied to DOCS. Its report replaces DOCS's report files (an old
 # figure goes), the carried copy and the partial report go, and everything else in DOCS stays.
 echo "new = 1" > "$tmp/build/python/fluidise/steady.py"
-mkdir -p "$tmp/out/figures" "$tmp/docs/figures" "$tmp/docs/partial" "$tmp/docs/carry" "$tmp/docs/dry" "$tmp/docs/session7"
+mkdir -p "$tmp/out/figures" "$tmp/docs/figures" "$tmp/docs/partial" "$tmp/docs/carry" "$tmp/docs/dry" "$tmp/docs/short-stages"
 for f in summary.txt summary.json stages.csv layers.csv figures/a.png; do echo x > "$tmp/out/$f"; done
-for f in summary.json figures/old.png partial/summary.json carry/stage.json dry/dry.json session7/summary.json notes.md; do
+for f in summary.json figures/old.png partial/summary.json carry/stage.json dry/dry.json short-stages/summary.json notes.md; do
   echo old > "$tmp/docs/$f"
 done
 err="$(bash "$tmp/scripts/reference_run.sh" "$tmp/out" "$tmp/docs" 2>&1)"; rc=$?
 if [ $rc -ne 0 ] || [ "$(cat "$tmp/docs/summary.json")" != x ] || [ ! -f "$tmp/docs/figures/a.png" ] \
    || [ -e "$tmp/docs/figures/old.png" ] || [ -e "$tmp/docs/partial" ] || [ -e "$tmp/docs/carry" ] \
-   || [ ! -f "$tmp/docs/dry/dry.json" ] || [ ! -f "$tmp/docs/session7/summary.json" ] || [ ! -f "$tmp/docs/notes.md" ] \
+   || [ ! -f "$tmp/docs/dry/dry.json" ] || [ ! -f "$tmp/docs/short-stages/summary.json" ] || [ ! -f "$tmp/docs/notes.md" ] \
    || ls -d "$tmp"/docs.* > /dev/null 2>&1; then
   echo "FAIL same package: exit $rc, $err; docs: $(cd "$tmp/docs" && find . | sort | tr '\n' ' ')"; fail=1
 else

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "snapshot/Snapshot.hpp"
+
 namespace snapshot::h5 {
 
 //! Owns one HDF5 identifier and closes it with the matching H5?close on destruction.
@@ -55,6 +57,11 @@ struct Reader {
     std::string file; //!< path shown in messages
     hid_t loc;        //!< open file or group
     std::string path; //!< HDF5 path of loc ("/", "/particles", ...)
+    //! The same file opened read-only with open(2), or -1. With it, a dataset stored contiguously,
+    //! unfiltered, in this file and with the memory type's exact layout (the writer's own layout) is
+    //! read with pread(2) from its offset, on two threads for large datasets, instead of through
+    //! H5Dread; every other layout (chunked, compressed, another byte order or width) goes through H5Dread.
+    int fd = -1;
 
     std::string object(const char* name) const; //!< full HDF5 path of a child
     std::string attrObject(const char* name) const; //!< "attribute NAME of PATH"
@@ -64,6 +71,9 @@ struct Reader {
     //! Dataset of \p cols columns ((N) when cols == 0, (N, cols) otherwise) of floats, read as
     //! native double; \p rows receives N.
     std::vector<double> doubles(const char* name, int cols, std::size_t& rows) const;
+    //! (N,3) dataset of floats read as native double straight into (x, y, z) rows (no staging copy);
+    //! \p rows receives N.
+    std::vector<Vec3> vec3s(const char* name, std::size_t& rows) const;
     //! (N) dataset of integers, read as int64.
     std::vector<std::int64_t> int64s(const char* name) const;
     //! Float dataset of exactly \p shape (any rank), read as native float, row-major.

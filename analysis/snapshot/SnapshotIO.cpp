@@ -52,19 +52,13 @@ Handle openGroup(const std::string& file, hid_t f, const char* group, bool requi
     return g;
 }
 
-std::vector<Vec3> toVec3(const std::vector<double>& flat) {
-    std::vector<Vec3> out(flat.size() / 3);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]};
-    return out;
-}
-
 // Reads an (N,3) or (N) dataset and checks its row count against the reference dataset's.
 std::vector<Vec3> readVec3(const h5::Reader& r, const char* name, std::size_t n, const char* ref) {
     std::size_t rows = 0;
-    std::vector<double> flat = r.doubles(name, 3, rows);
+    std::vector<Vec3> v = r.vec3s(name, rows);
     if (rows != n)
         fail(r.file, r.object(name), std::to_string(rows) + " rows, but " + r.object(ref) + " has " + std::to_string(n));
-    return toVec3(flat);
+    return v;
 }
 
 std::vector<double> readScalars(const h5::Reader& r, const char* name, std::size_t n, const char* ref) {
@@ -142,7 +136,7 @@ void readContacts(const h5::Reader& r, Contacts& c) {
 FluidField readField(const h5::Reader& fluid) {
     Handle g(H5Gopen2(fluid.loc, sc::kField, H5P_DEFAULT), H5Gclose);
     if (!g.valid()) fail(fluid.file, sc::kFieldPath, "cannot open as a group");
-    const h5::Reader r{fluid.file, g.get(), sc::kFieldPath};
+    const h5::Reader r{fluid.file, g.get(), sc::kFieldPath, fluid.fd};
     FluidField f;
     f.origin = attr3(r, sc::kAttrOrigin);
     f.spacing = r.doubleAttr(sc::kAttrSpacing, 1)[0];
@@ -286,22 +280,30 @@ Snapshot readSnapshot(const std::string& path) {
     Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
     if (!f.valid()) fail(path, "/", "HDF5 cannot open the file (truncated or corrupted?)");
 
+    // the same file for pread(2) of the plain datasets (h5::Reader::fd); -1 leaves every read to HDF5
+    struct Fd {
+        int fd;
+        ~Fd() {
+            if (fd >= 0) ::close(fd);
+        }
+    } raw{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+
     Snapshot s;
-    readRoot(h5::Reader{path, f.get(), "/"}, s);
+    readRoot(h5::Reader{path, f.get(), "/", raw.fd}, s);
     {
         Handle g = openGroup(path, f.get(), sc::kDomain, true);
-        readDomain(h5::Reader{path, g.get(), sc::kDomain}, s.domain);
+        readDomain(h5::Reader{path, g.get(), sc::kDomain, raw.fd}, s.domain);
     }
     {
         Handle g = openGroup(path, f.get(), sc::kParticles, true);
-        readParticles(h5::Reader{path, g.get(), sc::kParticles}, s.particles);
+        readParticles(h5::Reader{path, g.get(), sc::kParticles, raw.fd}, s.particles);
     }
     {
         Handle g = openGroup(path, f.get(), sc::kContacts, true);
-        readContacts(h5::Reader{path, g.get(), sc::kContacts}, s.contacts);
+        readContacts(h5::Reader{path, g.get(), sc::kContacts, raw.fd}, s.contacts);
     }
     if (Handle g = openGroup(path, f.get(), sc::kFluid, false); g.valid())
-        s.fluid = readFluid(h5::Reader{path, g.get(), sc::kFluid});
+        s.fluid = readFluid(h5::Reader{path, g.get(), sc::kFluid, raw.fd});
     validate(s, path);
     return s;
 }

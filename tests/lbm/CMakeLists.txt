@@ -13,12 +13,12 @@ fluidise_add_gtest(lbm_physics_tests
   LABELS "lbm;physics")
 target_compile_definitions(lbm_physics_tests PRIVATE FLUIDISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# lbm-validate refuses to report an unconverged run: exit status 1 and the message (issue 10). A Zick-Homsy
+# lbm-validate refuses to report an unconverged run: exit status 1 and the message. A Zick-Homsy
 # run at d = 5 needs ~800 steps (lbm/README.md); capped at 200 it must fail.
 if(TARGET lbm-validate)
   add_test(NAME lbm_validate_cap_is_an_error
            COMMAND sh -c "out=$(\"$0\" zickhomsy TRT 0.8 5 0.125 eq28 --max-steps 200 2>&1); rc=$?; echo \"$out\"; \
 test $rc -eq 1 && echo \"$out\" | grep -q 'not converged after 200 steps, last relative change'"
                    $<TARGET_FILE:lbm-validate>)
-  set_tests_properties(lbm_validate_cap_is_an_error PROPERTIES LABELS "unit;lbm")
+  set_tests_properties(lbm_validate_cap_is_an_error PROPERTIES LABELS "unit;lbm;quick")
 endif()

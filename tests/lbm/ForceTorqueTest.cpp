@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Signs of the PSM force and torque (DESIGN.md: pin the sign with a test), the torque switch, and the
+// Signs of the PSM force and torque (docs/design.md, "Lattice Boltzmann with partially saturated cells": a fixed sphere in a stream feels drag along it), the torque switch, and the
 // momentum balance of a fixed sphere. References are qualitative signs and exact balances.
 #include <gtest/gtest.h>
 

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Galilean (frame) invariance of the PSM force: a sphere moving at +U through still fluid feels minus
 // the force of a fixed sphere in a uniform stream +U (the two flows are mirror images after a Galilean
-// transformation). Issue tolerance: 2 % on the force averaged over steps 50-300 after the impulsive
-// start; the moving sphere is re-mapped every step (it crosses 3 cells).
+// transformation), on the force averaged over steps 50-300 after the impulsive start; the moving sphere
+// is re-mapped every step (it crosses 3 cells). Measured: 5.6e-4, of the order of the mapping's volume
+// error (up to 4.5e-4, varying with the sphere's offset as it crosses cells; SolidFractionTest).
+// The bound, 2 %, catches a sign or frame error (an O(1) difference) and is loose against that
+// measurement (~35x); a bound that tracks the mapping error would be ~2e-3.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// PSM limits (DESIGN.md / issue): eps = 0 reproduces plain BGK/TRT; a plug of eps = 1 stops the flow;
+// PSM limits (docs/design.md, "Lattice Boltzmann with partially saturated cells"): eps = 0 reproduces plain BGK/TRT; a plug of eps = 1 stops the flow;
 // the weighting B(eps, tau) of Noble & Torczynski (1998); renormalisation of overlapping slots.
 #include <gtest/gtest.h>
 

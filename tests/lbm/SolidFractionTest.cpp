@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Sphere-to-lattice mapping. Reference: the sphere volume 4/3 pi r^3 (DESIGN.md: sum of eps within
+// Sphere-to-lattice mapping. Reference: the sphere volume 4/3 pi r^3 (docs/design.md, "Lattice Boltzmann with partially saturated cells": sum of eps within
 // 1e-3 relative for r = 2.5 .. 10 at random sub-cell offsets, as walberla's
 // ParticleAndVolumeFractionMappingPSM test).
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Units: the DESIGN.md relations dt = (tau - 1/2) dx^2 / (3 nu), force factor rho_f dx^4 / dt^2,
-// torque rho_f dx^5 / dt^2, pressure rho_f dx^2 / dt^2. Tolerances: round-off of a few operations.
+// Units: the relations of docs/design.md, "Units and the converter": dt = (tau - 1/2) dx^2 / (3 nu),
+// force factor rho_f dx^4 / dt^2, torque rho_f dx^5 / dt^2, pressure rho_f dx^2 / dt^2. Tolerances: round-off of a few operations.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -11,8 +11,8 @@
 namespace lbm {
 namespace {
 
-TEST(Units, DesignExampleTimeStep) {
-  // DESIGN.md: tau = 0.56, dx = 0.16 mm, water nu = 1e-6 m^2/s -> dt = 5.1e-4 s.
+TEST(Units, TimeStepOfWaterAtTau056AndDx016mm) {
+  // tau = 0.56, dx = 0.16 mm, water nu = 1e-6 m^2/s -> dt = 5.1e-4 s.
   const Units u = Units::fromViscosity(0.16e-3, 1e-6, 0.56, 1000);
   EXPECT_NEAR(u.dt(), 0.06 * 0.16e-3 * 0.16e-3 / 3e-6, 1e-18);
   EXPECT_NEAR(u.dt(), 5.12e-4, 1e-6);

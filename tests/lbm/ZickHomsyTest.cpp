@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Drag on a simple cubic array of spheres against Zick & Homsy (1982): K = 4.292 at c = 0.125 and
-// K = 15.4 at c = 0.343 (DESIGN.md), K = g L^3 / (6 pi mu a U). Issue target: within 5 % at 16 cells
-// per diameter with TRT (magic 3/16). Measured at tau = 0.8 (16 cells per diameter):
+// K = 15.4 at c = 0.343 (docs/design.md, "Validation references"), K = g L^3 / (6 pi mu a U). Asserted:
+// within 5 % at 16 cells per diameter with TRT (magic 3/16) and Eq. 33, the resolution error the
+// error-against-run-time table gives there (-0.5 % / -3.1 %) with room for the denser array. Measured at tau = 0.8 (16 cells per diameter):
 //   solid operator Eq. 33 (SolidEquilibrium): c = 0.125 -0.5 %, c = 0.343 -3.1 %        -> asserted (5 %)
 //   solid operator Eq. 28 (NobleTorczynski, the default): -4.1 % and -12.4 %           -> recorded
-// (U: the lattice's mass flux per unit area, SliceProfiles::throughput, since session 9.)
-// The BGK tau-dependence is recorded too (DESIGN.md: BGK's PSM permeability depends on tau).
+// (U: the lattice's mass flux per unit area, SliceProfiles::throughput.)
+// The BGK tau-dependence is recorded too (BGK's PSM permeability depends on tau).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -32,8 +33,8 @@ TEST(ZickHomsy, TrtSolidEquilibriumWithin5PercentAt16CellsPerDiameter) {
 }
 
 TEST(ZickHomsy, RecordsDefaultOperatorAndBgkTauDependence) {
-  // Recorded for the README, not targets. Sanity bounds only: TRT Eq. 28 within 15 %, BGK within 25 %
-  // (Palabos bounce-back BGK at c = 0.216 is 9-26 % high, DESIGN.md).
+  // Recorded for lbm/README.md, not targets. Sanity bounds only: TRT Eq. 28 within 15 %, BGK within 25 %
+  // (Palabos bounce-back BGK at c = 0.216 is 9-26 % high at 12-24 cells per diameter).
   for (Real c : {0.125, 0.343}) {
     const cases::CaseResult r = runAndReport("TRT Eq.28", c, CollisionModel::TRT, 0.8, SolidOperator::NobleTorczynski);
     RecordProperty(c < 0.2 ? "K_c0125_trt_eq28" : "K_c0343_trt_eq28", std::to_string(r.value));

@@ -24,7 +24,8 @@
          params.machLimit throws; above params.machWarn warns once on stderr.
 
     Force convention: particleForces() after step k is the hydrodynamic force on each sphere,
-    F_p = -sum_{cells n of p} B_n sum_i Omega^s_i(n) c_i (walberla PSMSweep; docs/design.md, "Lattice Boltzmann with partially saturated cells"), i.e. the
+    F_p = -sum_{cells n of p} B_n sum_i Omega^s_i(n) c_i (walberla PSMSweep; docs/design.md, "Lattice
+    Boltzmann with partially saturated cells"), i.e. the
     momentum the fluid lost to the particle during the collision of step k, computed from the
     populations streamed to time k and the particle velocities set before step k. A fixed sphere in a
     stream along +x feels +x (drag downstream). Apply it over the interval [t_k, t_k + 1) (constant

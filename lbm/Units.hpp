@@ -16,7 +16,8 @@ public:
   Units(Real dx, Real dt, Real rhoF);
 
   //! Time step that gives kinematic viscosity nuSI [m^2/s] at relaxation time tau:
-  //! dt = (tau - 1/2) dx^2 / (3 nu) (docs/design.md, "Units and the converter"; Kruger et al. 2017, Eq. 7.14). Throws if tau <= 1/2.
+  //! dt = (tau - 1/2) dx^2 / (3 nu) (Kruger et al. 2017, Eq. 7.14; docs/design.md, "Units and the
+  //! converter"). Throws if tau <= 1/2.
   static Real dtFromTau(Real tau, Real nuSI, Real dx);
   //! Units for given dx, viscosity nuSI, tau and rhoF (dt from dtFromTau).
   static Units fromViscosity(Real dx, Real nuSI, Real tau, Real rhoF);
@@ -46,7 +47,8 @@ public:
   Real pressureToLattice(Real pa) const { return pa * dt_ * dt_ / (rhoF_ * dx_ * dx_); }
   //! Lattice density rho0 + p / cs^2 that carries an SI excess pressure pa [Pa], rho0 = 1.
   Real densityForPressure(Real pa) const { return 1 + 3 * pressureToLattice(pa); }
-  //! Force [N] = F rho_f dx^4 / dt^2 (docs/design.md, "Units and the converter": the PSM force with lattice populations).
+  //! Force [N] = F rho_f dx^4 / dt^2, the PSM force with lattice populations (docs/design.md, "Units and
+  //! the converter").
   Real forceToSI(Real f) const { return f * rhoF_ * dx_ * dx_ * dx_ * dx_ / (dt_ * dt_); }
   Real forceToLattice(Real n) const { return n * dt_ * dt_ / (rhoF_ * dx_ * dx_ * dx_ * dx_); }
   //! Torque [N m] = T rho_f dx^5 / dt^2.

@@ -149,7 +149,8 @@ inline void collidePsmCell(const SweepInput& in, int x, int y, int z, const Pops
   psmCollision<Op, true>(in.rel, f, rho, u[0], u[1], u[2], F[0], F[1], F[2], fluid, m, post);
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) out[i * stride] = post[i];
-  // Force on the solid: minus the momentum the solid operator gives the fluid (docs/design.md, "Lattice Boltzmann with partially saturated cells"; walberla PSMSweep).
+  // Force on the solid: minus the momentum the solid operator gives the fluid (walberla PSMSweep;
+  // docs/design.md, "Lattice Boltzmann with partially saturated cells").
   for (int k = 0; k < nOver; ++k) {
     Real M[3];
     for (int a = 0; a < 3; ++a) M[a] = solidMomentum<Op>(rho, u[a], j[a], v[k][a], in.rel.omegaPlus);

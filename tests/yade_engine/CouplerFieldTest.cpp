@@ -36,7 +36,8 @@ struct SeepageColumn {
 
 TEST(CouplerField, GridOriginAndSphereVolume) {
     // Reference: the lattice geometry (cell centres at boxMin + dx (i + 1/2)) and the sphere volume
-    // 4/3 pi r^3, which the PSM mapping reproduces to < 1e-3 (docs/design.md, "Lattice Boltzmann with partially saturated cells"; 12 sub-samples: 5e-4).
+    // 4/3 pi r^3, which the PSM mapping reproduces to < 1e-3 (12 sub-samples: 5e-4; docs/design.md,
+    // "Lattice Boltzmann with partially saturated cells").
     SeepageColumn s;
     Coupler c(s.p);
     c.step(1, s.pos, s.vel, s.ang, &s.radius, 2);

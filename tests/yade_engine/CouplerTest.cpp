@@ -53,7 +53,8 @@ TEST(Coupler, StillFluidGivesExactlyTheBuoyancy) {
 
 TEST(Coupler, DragIsDownstreamAndConvertedWithRhoDx4OverDt2) {
     // Reference: the lattice solver run directly with the same lattice parameters; the SI force must be
-    // F_lattice rho_f dx^4 / dt^2 (docs/design.md, "Units and the converter"). Same arithmetic on both sides: tolerance 1e-12 relative.
+    // F_lattice rho_f dx^4 / dt^2 (docs/design.md, "Units and the converter"). Same arithmetic on both
+    // sides: tolerance 1e-12 relative.
     CouplerParams p = periodicBox();
     p.gravity = {0, 0, 0};
     p.bodyAcceleration = {1e-4, 0, 0};

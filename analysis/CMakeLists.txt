@@ -11,7 +11,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(analysis STATIC
   ContactNetwork.cpp LayerBinning.cpp CoordinationNumber.cpp StableFraction.cpp SlidingIndex.cpp
   ConstraintRatio.cpp BrokenContacts.cpp Stress.cpp VoidRatio.cpp HydraulicGradient.cpp
-  CriticalOnset.cpp LayerTable.cpp LayerAnalysis.cpp
+  CriticalOnset.cpp LayerTable.cpp LayerAnalysis.cpp SeriesAnalysis.cpp ArrayInput.cpp
   export/VtkXml.cpp export/SnapshotViews.cpp)
 target_include_directories(analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(analysis PUBLIC snapshot Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fluidise_warnings)

@@ -43,6 +43,16 @@ public:
     //! Branch vector x_c - x_p from particle p to the contact point, minimum image on periodic axes [m].
     snapshot::Vec3 branch(std::size_t k, std::size_t p) const;
 
+    //! The CSR arrays themselves (for zero-copy views): offsets (N_p + 1), incident contacts (2 N_c),
+    //! the particle indices of each kept contact, its snapshot row and its force magnitudes [N].
+    const std::vector<std::uint32_t>& offsets() const { return offsets_; }
+    const std::vector<std::uint32_t>& incident() const { return incident_; }
+    const std::vector<std::uint32_t>& firsts() const { return i_; }
+    const std::vector<std::uint32_t>& seconds() const { return j_; }
+    const std::vector<std::uint32_t>& sources() const { return source_; }
+    const std::vector<double>& normalForces() const { return fn_; }
+    const std::vector<double>& tangentialForces() const { return ft_; }
+
     //! Particle index of an id, or -1 when the snapshot has no such particle.
     std::int64_t indexOf(std::int64_t id) const;
     //! True when particles of indices a and b share a kept contact.

@@ -27,6 +27,14 @@ pybind11_add_module(_fluidise NO_EXTRAS module.cpp) # NO_EXTRAS: no LTO (its lto
 target_link_libraries(_fluidise PRIVATE yade_engine fluidise_warnings)
 set_target_properties(_fluidise PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLUIDISE_PYTHON_DIR}/fluidise)
 
+# fluidise._analysis: the analysis library's compute objects for fluidise.analysis (its own module: the
+# coupling core above never links the metrics; this one never links the lattice).
+if(TARGET analysis AND TARGET importers)
+  pybind11_add_module(_analysis NO_EXTRAS AnalysisModule.cpp)
+  target_link_libraries(_analysis PRIVATE analysis importers fluidise_warnings)
+  set_target_properties(_analysis PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLUIDISE_PYTHON_DIR}/fluidise)
+endif()
+
 # The pure-Python part is copied next to the module, so scripts run from the build tree
 # (PYTHONPATH=build/python, set by the scripts themselves).
 file(GLOB FLUIDISE_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/fluidise/*.py)
@@ -41,3 +49,6 @@ set(FLUIDISE_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSI
     CACHE STRING "where the fluidise Python package is installed, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS _fluidise LIBRARY DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)
 install(FILES ${FLUIDISE_PY_SOURCES} DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)
+if(TARGET _analysis)
+  install(TARGETS _analysis LIBRARY DESTINATION ${FLUIDISE_PYTHON_INSTALL_DIR}/fluidise)
+endif()

@@ -1,22 +1,15 @@
 // SPDX-License-Identifier: MIT
 // `fluidise analyse SNAPSHOT... [options]`: the per-layer table of a snapshot series (rows of
 // snapshots analysed before may come from that run's JSON, --prior).
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <optional>
-#include <sstream>
 #include <string>
 
 #include <boost/program_options.hpp>
 
 #include "CliSupport.hpp"
 #include "LayerAnalysis.hpp"
-#include "snapshot/SnapshotIO.hpp"
+#include "SeriesAnalysis.hpp"
 
 namespace po = boost::program_options;
 
@@ -46,48 +39,6 @@ po::options_description analyseOptions() {
          "--reference or both --z-range values) bounds must match; --metrics, --slide-tol and --hist-bins "
          "must be those it was made with (not checked)");
     return d;
-}
-
-//! The REV rule of Haq et al. (2023, section 3.2): every analysed slab is thicker than 2 d_max of its
-//! grains. Returns the warning for the slabs of \p row that break it ("" when none does).
-std::string thinSlabWarning(const analysis::SnapshotRow& row) {
-    std::ostringstream m;
-    int thin = 0;
-    double worst = 0.0, h = 0.0;
-    std::string list;
-    for (const auto& l : row.layers) {
-        if (!l.dMax || !(l.zMax - l.zMin < 2 * *l.dMax)) continue;
-        h = l.zMax - l.zMin;
-        worst = std::max(worst, *l.dMax);
-        list += (thin++ ? "," : "") + std::to_string(l.layer);
-    }
-    if (!thin) return "";
-    m.precision(4);
-    m << thin << " of " << row.layers.size() << " slabs (layers " << list << ") are " << h * 1e3
-      << " mm thick, thinner than 2 d_max = " << 2 * worst * 1e3 << " mm of their grains (d_max " << worst * 1e3
-      << " mm; the REV rule of Haq et al. 2023, section 3.2: use fewer --layers or --exclude-bottom)";
-    return m.str();
-}
-
-//! The rows of a JSON written by `analyse --format json`, by their "file" (the first row of each).
-std::map<std::string, analysis::SnapshotRow> loadPrior(const std::string& path) {
-    std::ifstream is(path, std::ios::binary);
-    if (!is) throw InputError(path + ": cannot open: " + std::strerror(errno));
-    std::map<std::string, analysis::SnapshotRow> rows;
-    try {
-        for (auto& row : analysis::LayerTable::readJson(is, path).snapshots) rows.emplace(row.file, std::move(row));
-    } catch (const std::invalid_argument& e) {
-        throw InputError(e.what());
-    }
-    return rows;
-}
-
-snapshot::Snapshot load(const std::string& path) {
-    try {
-        return snapshot::readSnapshot(path);
-    } catch (const snapshot::SnapshotError& e) {
-        throw InputError(e.what());
-    }
 }
 
 } // namespace
@@ -122,76 +73,34 @@ int runAnalyse(int argc, char** argv) {
         if (format != "csv" && format != "json") throw UsageError("--format: '" + format + "' is not csv or json");
         if (critical && format != "json") throw UsageError("--critical is reported in JSON: use --format json");
 
-        std::unique_ptr<analysis::LayerAnalysis> la;
+        analysis::SeriesAnalysis::Params sp;
+        sp.analysis = p;
+        sp.explicitMetrics = explicitMetrics;
+        sp.critical = critical;
+        std::unique_ptr<analysis::SeriesAnalysis> series;
         try {
-            la = std::make_unique<analysis::LayerAnalysis>(p);
+            series = std::make_unique<analysis::SeriesAnalysis>(sp);
         } catch (const std::invalid_argument& e) {
             throw UsageError(e.what());
         }
-
-        std::map<std::string, analysis::SnapshotRow> prior;
-        const std::string priorFile = vm.count("prior") ? vm["prior"].as<std::string>() : "";
-        if (vm.count("prior")) prior = loadPrior(priorFile);
-
-        std::optional<snapshot::Snapshot> ref;
-        std::optional<analysis::SnapshotRow> refRow;
-        if (vm.count("reference")) {
-            const std::string rf = vm["reference"].as<std::string>();
-            ref = load(rf);
-            try {
-                la->setReference(*ref);
-                if (critical) {
-                    auto sp = p;
-                    sp.metrics = analysis::MetricSet::none();
-                    sp.metrics.stress = true;
-                    refRow = analysis::LayerAnalysis(sp).compute(*ref, rf);
-                }
-            } catch (const std::invalid_argument& e) {
-                throw InputError(rf + ": " + e.what());
+        std::size_t printed = 0;
+        auto flush = [&] { // the notes and warnings as they arise
+            for (const auto& m = series->messages(); printed < m.size(); ++printed)
+                std::cerr << "fluidise analyse: " << m[printed] << "\n";
+        };
+        try {
+            if (vm.count("prior")) series->setPrior(vm["prior"].as<std::string>());
+            if (vm.count("reference")) series->setReference(vm["reference"].as<std::string>());
+            for (const auto& f : files) {
+                series->add(f);
+                flush();
             }
-        } else if (explicitMetrics && p.metrics.br) {
-            std::cerr << "fluidise analyse: note: B_R needs --reference; omitted\n";
+        } catch (const analysis::SeriesError& e) {
+            flush();
+            throw InputError(e.what());
         }
-
-        analysis::LayerTable table;
-        std::string lastWarning;
-        int repeated = 0;
-        for (const auto& f : files) {
-            if (const auto it = prior.find(f); it != prior.end()) {
-                try {
-                    la->checkLayers(it->second);
-                } catch (const std::invalid_argument& e) {
-                    throw InputError(priorFile + ": snapshot " + f + ": " + e.what());
-                }
-                table.snapshots.push_back(it->second);
-            } else {
-                const auto snap = load(f);
-                if (explicitMetrics && p.metrics.ihyd && !snap.fluid)
-                    std::cerr << "fluidise analyse: note: " << f << " has no /fluid; i_hyd omitted\n";
-                if (explicitMetrics && p.metrics.ihyd && snap.fluid && p.layers.axis != 2)
-                    std::cerr << "fluidise analyse: note: i_hyd needs --axis z; omitted\n";
-                try {
-                    table.snapshots.push_back(la->compute(snap, f));
-                } catch (const std::invalid_argument& e) {
-                    throw InputError(f + ": " + e.what());
-                }
-            }
-            const std::string w = thinSlabWarning(table.snapshots.back());
-            if (!w.empty() && w == lastWarning) ++repeated;
-            else if (!w.empty()) std::cerr << "fluidise analyse: warning: " << f << ": " << w << "\n";
-            lastWarning = w;
-        }
-        if (repeated)
-            std::cerr << "fluidise analyse: warning: the same slabs in " << repeated << " more snapshot(s)\n";
-        if (critical) {
-            std::vector<double> sigma0;
-            if (refRow && refRow->bed.sigma) {
-                for (const auto& l : refRow->layers) sigma0.push_back((*l.sigma)[p.layers.axis]);
-                sigma0.push_back((*refRow->bed.sigma)[p.layers.axis]);
-            }
-            table.critical.emplace();
-            table.critical->compute(table.snapshots, sigma0);
-        }
+        const analysis::LayerTable table = series->finish();
+        flush();
         auto write = [&](std::ostream& os) {
             if (format == "json") table.writeJson(os);
             else table.writeCsv(os);

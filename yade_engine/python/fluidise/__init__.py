@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """fluidise: PSM lattice-Boltzmann fluid coupled to YADE, and HDF5 snapshots of the grain state.
 
-Inside YADE use :mod:`fluidise.yade` (``PsmEngine``, ``write_snapshot``). The compiled core is
+Inside YADE use :mod:`fluidise.yade` (``PsmEngine``, ``write_snapshot``); the per-layer micromechanics of
+any packing (a snapshot, LIGGGHTS dumps, NumPy arrays, a YADE scene) is :mod:`fluidise.analysis`. The compiled core is
 ``fluidise._fluidise``; it is built for Debian's /usr/bin/python3, the interpreter YADE runs on.
 """
 from . import _fluidise  # noqa: F401  (fails loudly if the extension was built for another Python)

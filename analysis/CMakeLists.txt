@@ -12,7 +12,7 @@ add_library(analysis STATIC
   ContactNetwork.cpp LayerBinning.cpp CoordinationNumber.cpp StableFraction.cpp SlidingIndex.cpp
   ConstraintRatio.cpp BrokenContacts.cpp Stress.cpp VoidRatio.cpp HydraulicGradient.cpp
   CriticalOnset.cpp LayerTable.cpp LayerAnalysis.cpp SeriesAnalysis.cpp ArrayInput.cpp
-  export/VtkXml.cpp export/SnapshotViews.cpp)
+  export/VtkXml.cpp export/SnapshotViews.cpp export/StagedFiles.cpp export/ExportSeries.cpp)
 target_include_directories(analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(analysis PUBLIC snapshot Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json fluidise_warnings)
 

@@ -22,6 +22,8 @@
 #include "StableFraction.hpp"
 #include "Stress.hpp"
 #include "VoidRatio.hpp"
+#include "export/ExportSeries.hpp"
+#include "export/StagedFiles.hpp"
 #include "import/LiggghtsReader.hpp"
 #include "snapshot/SnapshotIO.hpp"
 
@@ -168,6 +170,7 @@ PYBIND11_MODULE(_analysis, m) {
     py::register_exception<snapshot::SnapshotError>(m, "SnapshotError", PyExc_ValueError);
     py::register_exception<importer::ImportError>(m, "ImportError", PyExc_ValueError);
     py::register_exception<analysis::SeriesError>(m, "SeriesError", PyExc_ValueError);
+    py::register_exception<analysis::OutputError>(m, "OutputError", PyExc_OSError);
 
     py::class_<snapshot::Domain>(m, "Domain")
         .def_readonly("box_min", &snapshot::Domain::boxMin)
@@ -413,6 +416,36 @@ PYBIND11_MODULE(_analysis, m) {
     py::class_<analysis::LayerTable>(m, "LayerTable")
         .def("to_json", &tableJson, "the document `fluidise analyse --format json` writes")
         .def("to_csv", &tableCsv, "the table `fluidise analyse --format csv` writes");
+
+    m.def("export_series",
+          [](const std::vector<std::string>& files, const std::string& dir, int layers, int axis,
+             std::optional<double> floor, std::optional<double> top, double ex, double slideTol,
+             const std::optional<std::string>& reference) {
+              analysis::SnapshotViews::Params p;
+              p.layers = layerParams(layers, axis, floor, top, ex);
+              p.slideTolerance = slideTol;
+              analysis::ExportedSeries e;
+              {
+                  py::gil_scoped_release release;
+                  e = analysis::exportSeries(files, dir, p, reference);
+              }
+              py::list snaps;
+              for (const auto& s : e.snapshots) {
+                  py::dict d;
+                  d["snapshot"] = s.snapshot;
+                  d["particles"] = s.particles;
+                  d["contacts"] = s.contacts;
+                  d["fluid"] = s.fluid ? py::object(py::str(*s.fluid)) : py::object(py::none());
+                  snaps.append(d);
+              }
+              py::dict out;
+              out["series"] = e.series;
+              out["snapshots"] = snaps;
+              out["messages"] = e.messages;
+              return out;
+          },
+          py::arg("files"), py::arg("dir"), py::arg("layers"), py::arg("axis"), py::arg("floor"), py::arg("top"),
+          py::arg("exclude_bottom"), py::arg("slide_tol"), py::arg("reference"));
 
     using SA = analysis::SeriesAnalysis;
     py::class_<SA>(m, "SeriesAnalysis")

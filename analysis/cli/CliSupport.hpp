@@ -13,6 +13,7 @@
 #include <boost/program_options.hpp>
 
 #include "LayerBinning.hpp"
+#include "export/StagedFiles.hpp"
 
 namespace cli {
 
@@ -56,30 +57,8 @@ analysis::LayerBinning::Params layerParams(const boost::program_options::variabl
 //! Throws InputError naming the file when it cannot be written.
 void writeAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-//! All-or-nothing output of several files: stage() writes each to a temporary name in its folder,
-//! commit() renames them all into place. Until commit(), the destination files are untouched; a
-//! StagedFiles destroyed without commit() (an error) removes its temporaries, and the folders it was
-//! asked to create if they are then empty. Errors throw InputError naming the file.
-class StagedFiles {
-public:
-    StagedFiles() = default;
-    ~StagedFiles();
-    StagedFiles(const StagedFiles&) = delete;
-    StagedFiles& operator=(const StagedFiles&) = delete;
-
-    //! Creates folder \p dir and its missing parents (removed again, when empty, unless committed).
-    //! Throws InputError when \p dir exists and is not a folder or cannot be created.
-    void createFolder(const std::string& dir);
-    //! Writes \p path's future content to its temporary file.
-    void stage(const std::string& path, const std::function<void(std::ostream&)>& write);
-    //! Renames every staged file into place, in staging order.
-    void commit();
-
-private:
-    std::vector<std::pair<std::string, std::string>> files_; //!< (temporary, destination)
-    std::vector<std::string> createdFolders_;                //!< deepest last
-    bool committed_ = false;
-};
+//! All-or-nothing output of several files (the library's, whose errors name the file).
+using StagedFiles = analysis::StagedFiles;
 
 //! Runs a subcommand body, printing "fluidise <cmd>: <message>" on stderr and mapping the error kind
 //! to the exit code (UsageError 2; InputError, snapshot/import errors, std::exception 1).

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: MIT
 // `fluidise export SNAPSHOT... -o DIR [layer options]`: ParaView views (VTK XML) of a snapshot series.
-#include <filesystem>
 #include <iostream>
-#include <map>
 #include <optional>
 
 #include <boost/program_options.hpp>
 
 #include "CliSupport.hpp"
-#include "export/SnapshotViews.hpp"
-#include "snapshot/SnapshotIO.hpp"
+#include "SeriesAnalysis.hpp"
+#include "export/ExportSeries.hpp"
 
 namespace po = boost::program_options;
 
@@ -35,23 +33,12 @@ po::options_description exportOptions() {
     return d;
 }
 
-snapshot::Snapshot load(const std::string& path) {
-    try {
-        return snapshot::readSnapshot(path);
-    } catch (const snapshot::SnapshotError& e) {
-        throw InputError(e.what());
-    }
-}
-
 analysis::SnapshotViews::Params paramsFrom(const po::variables_map& vm) {
     analysis::SnapshotViews::Params p;
     p.layers = layerParams(vm);
     p.slideTolerance = vm["slide-tol"].as<double>();
     return p;
 }
-
-//! NAME of NAME.h5 (the file name without its last extension).
-std::string stemOf(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
 } // namespace
 
@@ -66,58 +53,25 @@ int runExport(int argc, char** argv) {
         const auto files = vm["snapshot"].as<std::vector<std::string>>();
         const std::string dir = vm["output"].as<std::string>();
 
-        std::map<std::string, std::string> byName; // NAME -> file: the views of two inputs must not collide
-        for (const auto& f : files) {
-            const auto [it, fresh] = byName.emplace(stemOf(f), f);
-            if (!fresh) throw UsageError("'" + f + "' and '" + it->second + "' would both export as " + it->first + "_*");
-        }
-
-        std::unique_ptr<analysis::SnapshotViews> views;
+        const auto params = paramsFrom(vm);
         try {
-            views = std::make_unique<analysis::SnapshotViews>(paramsFrom(vm));
+            analysis::SnapshotViews check(params); // bad layer or sliding options: bad usage
         } catch (const std::invalid_argument& e) {
             throw UsageError(e.what());
         }
-        std::optional<snapshot::Snapshot> ref;
-        if (vm.count("reference")) {
-            const std::string rf = vm["reference"].as<std::string>();
-            ref = load(rf);
-            try {
-                views->setReference(*ref);
-            } catch (const std::invalid_argument& e) {
-                throw InputError(rf + ": " + e.what());
-            }
+        std::optional<std::string> reference;
+        if (vm.count("reference")) reference = vm["reference"].as<std::string>();
+        analysis::ExportedSeries done;
+        try {
+            done = analysis::exportSeries(files, dir, params, reference);
+        } catch (const analysis::SeriesError& e) {
+            throw InputError(e.what());
+        } catch (const analysis::OutputError& e) {
+            throw InputError(e.what());
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(e.what());
         }
-
-        StagedFiles out;
-        out.createFolder(dir);
-        const auto inDir = [&](const std::string& name) { return (std::filesystem::path(dir) / name).string(); };
-        std::vector<analysis::vtk::CollectionEntry> series;
-        std::map<double, std::string> times;
-        for (const auto& f : files) {
-            const snapshot::Snapshot snap = load(f);
-            try {
-                views->compute(snap);
-            } catch (const std::invalid_argument& e) {
-                throw InputError(f + ": " + e.what());
-            }
-            const std::string name = stemOf(f);
-            const std::string pv = name + "_particles.vtu", cv = name + "_contacts.vtu", fv = name + "_fluid.vti";
-            out.stage(inDir(pv), [&](std::ostream& os) { analysis::vtk::writeUnstructuredGrid(os, views->getParticles()); });
-            out.stage(inDir(cv), [&](std::ostream& os) { analysis::vtk::writeUnstructuredGrid(os, views->getContacts()); });
-            series.push_back({snap.time, 0, pv});
-            series.push_back({snap.time, 1, cv});
-            if (views->getFluid()) {
-                out.stage(inDir(fv), [&](std::ostream& os) { analysis::vtk::writeImageData(os, *views->getFluid()); });
-                series.push_back({snap.time, 2, fv});
-            }
-            if (const auto [it, fresh] = times.emplace(snap.time, f); !fresh)
-                std::cerr << "fluidise export: warning: " << f << " and " << it->second << " share the time " << snap.time
-                          << " s: ParaView shows them as one step of series.pvd\n";
-        }
-        out.stage(inDir("series.pvd"), [&](std::ostream& os) { analysis::vtk::writeCollection(os, series); });
-        out.commit();
-        std::cerr << "fluidise export: wrote " << series.size() + 1 << " files to " << dir << '\n';
+        for (const auto& m : done.messages) std::cerr << "fluidise export: " << m << '\n';
         return kExitOk;
     });
 }

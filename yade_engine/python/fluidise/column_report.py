@@ -23,23 +23,30 @@ def prior_of(run_dir):
 
 
 def analyse_series(cli, snapshots, plan, out, prior=None):
-    """``fluidise analyse`` of a run's snapshots (the first, hydrostatic, is the reference) in the layers of
-    ``plan`` (a LayerPlan or its dict): out/series.json (with --critical) and out/layers.csv. A snapshot
-    analysed in ``prior`` (an earlier series.json, e.g. prior_of(run)) is taken from it (--prior): its file
-    may be gone. Returns the series. Raises ReportError with the CLI's message if it fails."""
-    import subprocess
+    """The analysis of a run's snapshots (the first, hydrostatic, is the reference) in the layers of ``plan``
+    (a LayerPlan or its dict), through :func:`fluidise.analysis.analyse_series` in this process: the
+    documents ``fluidise analyse --critical`` and ``--format csv`` would write, out/series.json and
+    out/layers.csv. A snapshot analysed in ``prior`` (an earlier series.json, e.g. prior_of(run)) is taken
+    from it: its file may be gone. Returns the series. ``cli`` is not used (kept for the callers that
+    pass the command-line tool's path). Raises ReportError with the analysis's message if it fails; its
+    notes and warnings go to stderr."""
+    import warnings
+    from . import analysis
     layers, boundary = (plan["layers"], plan["boundary"]) if isinstance(plan, dict) else (plan.layers, plan.boundary)
-    base = [cli, "analyse"] + list(snapshots) + ["--reference", snapshots[0], "--layers", str(layers),
-                                                "--exclude-bottom", repr(boundary)] + (["--prior", prior] if prior else [])
     os.makedirs(out, exist_ok=True)
-    for extra, target in ((["--critical", "-o"], "series.json"), (["--format", "csv", "-o"], "layers.csv")):
-        r = subprocess.run(base + extra + [os.path.join(out, target)], capture_output=True, text=True)
-        if r.returncode != 0:
-            raise ReportError("fluidise analyse failed (exit %d): %s" % (r.returncode, r.stderr.strip()))
-        if r.stderr.strip():
-            sys.stderr.write(r.stderr.strip() + "\n")
-    with open(os.path.join(out, "series.json")) as f:
-        return json.load(f)
+    with warnings.catch_warnings(record=True) as notes:
+        warnings.simplefilter("always", analysis.AnalysisWarning)
+        try:
+            series = analysis.analyse_series(list(snapshots), reference=snapshots[0], layers=layers,
+                                             exclude_bottom=boundary, critical=True, prior=prior,
+                                             json_path=os.path.join(out, "series.json"),
+                                             csv_path=os.path.join(out, "layers.csv"))
+        except ValueError as e:
+            raise ReportError("the analysis failed: %s" % e)
+        finally:
+            for w in notes:
+                sys.stderr.write("fluidise analyse: %s\n" % w.message)
+    return series
 
 
 def _layer_series(series, key):
@@ -523,15 +530,11 @@ def write_partial(run_dir, cli=None, out=None):
     out = out or os.path.join(run_dir, "partial")
     if meta["completed"] < len(meta["params"]["stages"]):
         meta["partial"] = dict(completed=meta["completed"], stages=len(meta["params"]["stages"]))
-    import shutil
-    exe = cli or os.environ.get("FLUIDISE_CLI") or shutil.which("fluidise")
-    if not exe:
-        raise ReportError("the analysis CLI 'fluidise' was not found (set FLUIDISE_CLI or put it on PATH)")
-    series = analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], out, prior=prior)
+    series = analyse_series(cli, meta["snapshots"], meta["bed"]["plan"], out, prior=prior)
     with open(os.path.join(run_dir, "stages.csv")) as f:
         _replace_text(os.path.join(out, "stages.csv"), f.read())
     _replace_text(os.path.join(out, "meta.json"), json.dumps(meta, indent=1))
-    return write(out, series, meta, meta.get("paper") or {}, cli=exe, meta_path=os.path.join(out, "meta.json"))
+    return write(out, series, meta, meta.get("paper") or {}, cli=cli, meta_path=os.path.join(out, "meta.json"))
 
 
 def main(argv):

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""ParaView views of snapshots without ParaView: run ``fluidise export`` and render force chains.
+"""ParaView views of snapshots without ParaView: ``fluidise export``'s files and force-chain pictures.
 
-Needs no YADE and no display: :func:`export` runs the ``fluidise`` command-line tool (path from the
-``FLUIDISE_CLI`` environment variable, else the build tree's ``bin/fluidise``, else ``fluidise`` on
-PATH); :func:`read_vtu` reads its VTK XML files with VTK's own reader (Debian ``python3-vtk9``);
+Needs no YADE and no display: :func:`export` writes the files ``fluidise export`` writes, in this process
+(the same C++ code, through the module ``fluidise._analysis``); :func:`read_vtu` reads them with VTK's
+own reader (Debian ``python3-vtk9``);
 :func:`render_force_chains` draws the contact network with matplotlib's Agg backend.
 
 The exported arrays and their meaning are documented in ``docs/views.md`` and
@@ -13,7 +13,7 @@ The exported arrays and their meaning are documented in ``docs/views.md`` and
 """
 import os
 import shutil
-import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -48,37 +48,34 @@ def cli_path():
 
 def export(snapshots, outdir, layers=None, reference=None, exclude_bottom=None, axis=None, z_range=None,
            slide_tol=None, cli=None):
-    """Run ``fluidise export SNAPSHOT... -o OUTDIR`` with the layer options of ``fluidise analyse``.
+    """``fluidise export SNAPSHOT... -o OUTDIR`` with the layer options of ``fluidise analyse``, in this
+    process (analysis::exportSeries, the code behind the command). ``cli`` is not used (kept for callers
+    that pass the command-line tool's path).
 
     Returns a dict: ``series`` (the .pvd path) and ``snapshots``, one dict per input with the paths
     ``particles``, ``contacts`` and ``fluid`` (None when the snapshot has no /fluid/field).
-    Raises :class:`ExportError` (nothing is written then).
+    Raises :class:`ExportError` (nothing is written then): returncode 1 for bad input (the message names
+    the file), 2 for bad options, as the command's exit status.
     """
-    snapshots = [str(s) for s in ([snapshots] if isinstance(snapshots, (str, os.PathLike)) else snapshots)]
-    args = [cli or cli_path(), "export", *snapshots, "-o", str(outdir)]
-    if layers is not None:
-        args += ["--layers", str(int(layers))]
-    if reference is not None:
-        args += ["--reference", str(reference)]
-    if exclude_bottom is not None:
-        args += ["--exclude-bottom", repr(float(exclude_bottom))]
-    if axis is not None:
-        args += ["--axis", str(axis)]
-    if z_range is not None:
-        args += ["--z-range", repr(float(z_range[0])), repr(float(z_range[1]))]
-    if slide_tol is not None:
-        args += ["--slide-tol", repr(float(slide_tol))]
-    run = subprocess.run(args, capture_output=True, text=True)
-    if run.returncode != 0:
-        raise ExportError(run.stderr.strip() or "fluidise export exited with %d" % run.returncode, run.returncode)
-    out = Path(outdir)
-    views = []
-    for s in snapshots:
-        name = Path(s).stem
-        fluid = out / (name + "_fluid.vti")
-        views.append(dict(snapshot=s, particles=str(out / (name + "_particles.vtu")),
-                          contacts=str(out / (name + "_contacts.vtu")), fluid=str(fluid) if fluid.exists() else None))
-    return dict(series=str(out / "series.pvd"), snapshots=views)
+    from . import _analysis
+    snapshots = [os.fspath(s) for s in ([snapshots] if isinstance(snapshots, (str, os.PathLike)) else snapshots)]
+    axes = {"x": 0, "y": 1, "z": 2, None: 2}
+    if axis not in axes:
+        raise ExportError("--axis: '%s' is not x, y or z" % axis, 2)
+    lo, hi = (None, None) if z_range is None else (float(z_range[0]), float(z_range[1]))
+    try:
+        res = _analysis.export_series(snapshots, os.fspath(outdir), 10 if layers is None else int(layers), axes[axis],
+                                      lo, hi, 0.0 if exclude_bottom is None else float(exclude_bottom),
+                                      1e-3 if slide_tol is None else float(slide_tol),
+                                      None if reference is None else os.fspath(reference))
+    except (_analysis.SeriesError, _analysis.SnapshotError, _analysis.OutputError) as e:
+        raise ExportError(str(e), 1) from None
+    except ValueError as e:
+        raise ExportError(str(e), 2) from None
+    for m in res["messages"]:
+        if m.startswith("warning:"):
+            sys.stderr.write("fluidise export: %s\n" % m)
+    return dict(series=res["series"], snapshots=res["snapshots"])
 
 
 def _vtk_arrays(data):

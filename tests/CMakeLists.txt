@@ -2,10 +2,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Labels: "unit", fast C++ unit tests, also run under ASan+UBSan by scripts/test.sh; "physics", the
+# solver against analytical and published references in seconds; "quick", the tier for the
+# edit-build-test loop (ctest -L quick: ~1.5 min on 2 cores): every unit and physics test, the Python
+# tests of the package that need no YADE, and the short YADE tests (the coupling cases, the column's bad
+# input); the column and MPI runs, minutes each, are left to the full suite. Each directory labels its
+# tests quick; fluidise_add_gtest does it for every unit or physics GoogleTest.
 # fluidise_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... LABELS unit;analysis)
-# Label "unit": fast C++ unit tests, also run under ASan+UBSan by scripts/test.sh.
 function(fluidise_add_gtest name)
   cmake_parse_arguments(A "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if("unit" IN_LIST A_LABELS OR "physics" IN_LIST A_LABELS)
+    list(APPEND A_LABELS quick)
+  endif()
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest_main GTest::gmock fluidise_warnings fluidise_options)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -7,7 +7,7 @@
 // Also the cost of re-mapping the bed: unmoved (the incremental mapping keeps every sphere's cells) and
 // with every sphere moved (all re-sampled), next to one PSM step.
 // Usage: lbm-bench [n (default 200)] [steps (default 20)]. Run it on an idle machine: a build or another
-// run on the same cores lowers every number here (scripts/lbm_throughput.sh checks the load first).
+// run on the same cores lowers every number here (studies/performance/lbm_throughput.sh checks the load first).
 //        lbm-bench --sweep fluid|psm [n (48)] [steps (4)]: only that case's sweeps on the current threads,
 //        no triad and no timing, for instruction counts that do not depend on the machine's load:
 //        OMP_NUM_THREADS=1 valgrind --tool=callgrind --toggle-collect='lbm::detail::streamCollide*'

@@ -70,16 +70,25 @@ set_tests_properties(column_run column_resume_run column_physics column_resume_c
 # scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).
 add_test(NAME column_reference_run_guard
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_run_guard.sh ${PROJECT_SOURCE_DIR} ${dir}/guard)
-set_tests_properties(column_reference_run_guard PROPERTIES LABELS "column")
+set_tests_properties(column_reference_run_guard PROPERTIES LABELS "column;quick")
 
 add_test(NAME column_psd COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_psd.py)
-set_tests_properties(column_psd PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+set_tests_properties(column_psd PROPERTIES LABELS "column;quick" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
 
 # The column's physics without YADE (fluidise.bed, fluidise.dem_step, fluidise.column): analytical values.
 add_test(NAME column_package COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_column_package.py)
-set_tests_properties(column_package PROPERTIES LABELS "column" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+set_tests_properties(column_package PROPERTIES LABELS "column;quick" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+
+# The column job without YADE (fluidise.column_job): the command line, the presets, a run's files, the ramp.
+add_test(NAME column_job COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_column_job.py)
+set_tests_properties(column_job PROPERTIES LABELS "column;quick" ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}")
+
+# Each of the bed's quantities (bed top, porosity, d32, Ergun, Terzaghi, dt_LBM) defined once in the tree's Python.
+add_test(NAME column_single_definitions
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_single_definitions.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(column_single_definitions PROPERTIES LABELS "column;quick")
 
 # Bad parameters and files: a message naming them, exit status 2, nothing written (real YADE).
 add_test(NAME column_bad_input COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_bad_input.py
          ${YADE_EXECUTABLE} ${script} ${dir}/bad-input)
-set_tests_properties(column_bad_input PROPERTIES LABELS "column;yade" TIMEOUT 600 ENVIRONMENT "${env}")
+set_tests_properties(column_bad_input PROPERTIES LABELS "column;yade;quick" TIMEOUT 600 ENVIRONMENT "${env}")

@@ -93,6 +93,30 @@ try:
 except ValueError as e:
     check("too short" in str(e), "a bed too short for one layer raises: %s" % e)
 
+# The slab porosity: a sphere inside the slab counts whole, one centred on a plane half (exact
+# spherical segments, 1e-12); a slab through a simple-cubic packing's mid-planes gives 1 - pi/6.
+a = 1e-4
+vol = 4.0 / 3.0 * math.pi * a ** 3
+n_in = bed.slab_porosity([[0, 0, 5 * a]], [a], (4 * a) ** 2, 0.0, 10 * a)
+n_half = bed.slab_porosity([[0, 0, 0.0]], [a], (4 * a) ** 2, 0.0, 10 * a)
+check(abs((1 - n_in) * (4 * a) ** 2 * 10 * a / vol - 1) < 1e-12 and abs((1 - n_half) * (4 * a) ** 2 * 10 * a / vol - 0.5) < 1e-12,
+      "slab porosity: a whole sphere inside, half of one on the floor plane")
+sc = np.array([[2 * a * i + a, 2 * a * j + a, 2 * a * k + a] for i in range(3) for j in range(3) for k in range(4)])
+n_sc = bed.slab_porosity(sc, np.full(len(sc), a), (6 * a) ** 2, 2 * a, 6 * a)
+check(abs(n_sc - (1 - math.pi / 6)) < 1e-12, "slab porosity of a simple-cubic packing between cell planes = 1 - pi/6 (%.6f)" % n_sc)
+
+# Ergun: 150 mu u (1-n)^2 / (n^3 d^2) + 1.75 rho u^2 (1-n) / (n^3 d) (the formula, 1e-12); without the
+# inertial term it is the Darcy limit whose conductivity is ergun_conductivity (1e-12).
+u, nn, dd = 2e-3, 0.4, 0.36e-3
+ref = 150 * 1e-3 * u * 0.6 ** 2 / (0.4 ** 3 * dd ** 2) + 1.75 * 1000 * u * u * 0.6 / (0.4 ** 3 * dd)
+check(abs(bed.ergun_gradient(u, nn, dd, 1000.0, 1e-6) / ref - 1) < 1e-12, "Ergun's gradient with its inertial term")
+lin = bed.ergun_gradient(u, nn, dd, 1000.0, 1e-6, inertia=False)
+check(abs(1000.0 * 9.81 * u / lin / bed.ergun_conductivity(nn, dd, 1e-6) - 1) < 1e-12,
+      "Ergun without inertia: K = rho g u / gradient = ergun_conductivity")
+check(np.allclose(bed.ergun_gradient(np.array([u, 2 * u]), nn, dd, 1000.0, 1e-6),
+                  [bed.ergun_gradient(u, nn, dd, 1000.0, 1e-6), bed.ergun_gradient(2 * u, nn, dd, 1000.0, 1e-6)], rtol=1e-14),
+      "Ergun's gradient of an array of velocities")
+
 # ---- the DEM step ------------------------------------------------------------------------------
 # A mass m on one spring k along x (a wall contact): translation sqrt(m/k); with ks = 0 no rotation limit.
 m, kk = 2e-8, 50.0

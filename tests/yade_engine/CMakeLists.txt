@@ -10,7 +10,7 @@ if(TARGET _fluidise)
   set(inst ${CMAKE_BINARY_DIR}/tests/install-check)
   add_test(NAME install_python_package
            COMMAND sh -c "rm -rf '${inst}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${inst}' >/dev/null && cd / && PYTHONPATH='${inst}/${FLUIDISE_PYTHON_INSTALL_DIR}' '${FLUIDISE_PYTHON_EXECUTABLE}' -c 'import fluidise, fluidise.yade, fluidise._fluidise as m; assert fluidise.__file__.startswith(\"${inst}\"); print(m.Coupler)' && test -x '${inst}/bin/fluidise'")
-  set_tests_properties(install_python_package PROPERTIES LABELS "coupling")
+  set_tests_properties(install_python_package PROPERTIES LABELS "coupling;quick")
 endif()
 
 # Real YADE: each script asserts and exits non-zero on failure (`yade -n -x`).
@@ -22,6 +22,12 @@ if(TARGET _fluidise)
                WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
       set_tests_properties(yade_${case} PROPERTIES LABELS "coupling;yade" TIMEOUT 900
         ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR};FLUIDISE_CLI=$<TARGET_FILE:fluidise>;OMP_NUM_THREADS=1;FLUIDISE_THREADS=1")
+    endif()
+  endforeach()
+  # the quick tier: each case within ~20 s (rebuild_order, ~50 s, runs in the full suite)
+  foreach(case fixed_sphere_loads snapshot_roundtrip settling_periodic dem_step total_shear force_balance)
+    if(TEST yade_${case})
+      set_property(TEST yade_${case} APPEND PROPERTY LABELS quick)
     endif()
   endforeach()
 endif()

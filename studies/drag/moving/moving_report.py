@@ -5,7 +5,7 @@ Zaki (1954) hindered settling, per fluid-solid setting.
 usage: /usr/bin/python3 studies/drag/moving/moving_report.py [RESULTS] [DOCS]
        (RESULTS = results/drag/moving, DOCS = docs/drag)
 
-Reads RESULTS/ten_cate_*/settling_table.csv (scripts/settling_sphere.py --setting ...) and
+Reads RESULTS/ten_cate_*/settling_table.csv (studies/drag/moving/settling_sphere.py --setting ...) and
 RESULTS/hindered/hindered_runs.csv (studies/drag/moving/hindered_settling.py) and writes
 DOCS/moving_ten_cate.csv, DOCS/moving_ten_cate.png (error of the maximum settling velocity against ten
 Cate's measurement in the 100 mm box, vs cells per d), DOCS/moving_hindered.csv and DOCS/moving_hindered.png

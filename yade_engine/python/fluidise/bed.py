@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: MIT
 """Quantities of a settled granular bed that need no YADE, each defined once (SI units).
 
-- ``bed_top``: the highest grain top, max(z + r) (DESIGN.md; the same C++ function as the analysis's
-  layer binning, ``snapshot::bedTop``).
+- ``bed_top``: the highest grain top, max(z + r) (docs/design.md, "Metric conventions"; the same C++
+  function as the analysis's layer binning, ``snapshot::bedTop``).
 - ``porosity``: 1 - V_s / (A H) with H = bed_top - floor: the porosity that makes Terzaghi's
-  ``terzaghi_icr`` exactly the one-dimensional momentum balance of a bed under a head loss i_o H.
+  ``terzaghi_icr`` exactly the one-dimensional momentum balance of a bed under a head loss i_o H;
+  ``slab_porosity``, the same over a slab [z0, z1] with the grains cut by its planes.
+- ``sauter_diameter``: d32 = sum d^3 / sum d^2.
 - ``layer_plan``: how many slabs of at least ``rev_dmax`` d_max fit above the excluded boundary layer
   (the REV rule of Haq et al. 2023, section 3.2).
+- ``ergun_gradient``: Ergun's pressure gradient at a superficial velocity, with or without its inertial term.
 - ``darcy_conductivity``, ``kozeny_carman_conductivity``, ``ergun_conductivity``: the flow curve's
   hydraulic conductivity against the classical estimates at the bed's porosity; ``wall_factor``, the
   Mehta-Hawley correction of Ergun's viscous term for the column's walls.
@@ -45,6 +48,21 @@ def terzaghi_icr(gs, n):
     return (gs - 1.0) * (1.0 - n)
 
 
+def slab_porosity(position, radius, area, z0, z1):
+    """1 - V_s / (area (z1 - z0)) over the slab z0 <= z <= z1, each sphere's volume between the two planes
+    (exact spherical segments) [-]; position (n,3) [m], radius (n) [m]."""
+    if not (area > 0 and z1 > z0):
+        raise ValueError("slab_porosity: area %g m^2 and slab %g-%g m must be > 0" % (area, z0, z1))
+    z = np.ascontiguousarray(position, dtype=float).reshape(-1, 3)[:, 2]
+    r = np.asarray(radius, dtype=float)
+    lo, hi = np.maximum(z0, z - r), np.minimum(z1, z + r)
+    cut = hi > lo
+
+    def below(h):  # the sphere's volume below the plane h, up to a constant
+        return math.pi * (r[cut] ** 2 * (h - z[cut]) - (h - z[cut]) ** 3 / 3.0)
+    return 1.0 - float(np.sum(below(hi[cut]) - below(lo[cut]))) / (area * (z1 - z0))
+
+
 def sauter_diameter(radius):
     """d32 = sum d^3 / sum d^2 [m]: the diameter with the sample's specific surface (Kozeny-Carman's d)."""
     d = 2.0 * np.asarray(radius, dtype=float)
@@ -57,10 +75,25 @@ def kozeny_carman_conductivity(n, d, nu, g=9.81, constant=180.0):
     return g / nu * d * d * n ** 3 / (constant * (1.0 - n) ** 2)
 
 
+#: Ergun's (1952) constants: the viscous and the inertial term of ergun_gradient.
+ERGUN_VISCOUS = 150.0
+ERGUN_INERTIAL = 1.75
+
+
+def ergun_gradient(u, n, d, rho, nu, inertia=True):
+    """Ergun's pressure gradient -dp/dz [Pa/m] at the superficial velocity ``u`` [m/s] (number or array)
+    through a bed of porosity n and Sauter diameter d [m], fluid density rho [kg/m^3], kinematic viscosity
+    nu [m^2/s]: 150 mu u (1-n)^2 / (n^3 d^2) + 1.75 rho u^2 (1-n) / (n^3 d); ``inertia=False`` drops the
+    second term (the Darcy limit)."""
+    u = np.asarray(u, dtype=float) if not np.isscalar(u) else float(u)
+    viscous = ERGUN_VISCOUS * rho * nu * u * (1 - n) ** 2 / (n ** 3 * d ** 2)
+    return viscous + (ERGUN_INERTIAL * rho * u * u * (1 - n) / (n ** 3 * d) if inertia else 0.0)
+
+
 def ergun_conductivity(n, d, nu, g=9.81):
     """The same from the viscous term of Ergun's equation (150 instead of 180; its inertial term is
-    negligible at the column's Re < 0.1)."""
-    return kozeny_carman_conductivity(n, d, nu, g, constant=150.0)
+    negligible at the column's Re < 0.1): K = rho g u / ergun_gradient(u, inertia=False)."""
+    return kozeny_carman_conductivity(n, d, nu, g, constant=ERGUN_VISCOUS)
 
 
 def wall_factor(n, d, width):

@@ -182,7 +182,7 @@ C_DRY = 1 / 0.6e6
 
 
 # YADE's wet DEM cost [s per grain-step] (yade -j2, Hertz-Mindlin, a settled bed; measured on the 2-core VM):
-# 1.05 us at 2000 grains (scripts/bench_coupling.sh, idle machine, E = 30 MPa) and 2.4 us at 17,607 (the
+# 1.05 us at 2000 grains (studies/performance/bench_coupling.sh, idle machine, E = 30 MPa) and 2.4 us at 17,607 (the
 # reference run's stage 2, contacts re-made in id order: 2.4 us from its log on the otherwise idle machine,
 # 2.58 us over the whole stage, shared part of the time; 4.5-4.65 us before): a large bed's bodies and contacts,
 # ~6 kB a grain, do not fit in cache. Log-log between the two, flat outside.

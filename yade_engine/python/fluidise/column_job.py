@@ -238,7 +238,16 @@ def parser():
 def parse_args(argv):
     """The command line as a dict (preset, out, yes, stages, psd, packing, sets, stop_after, resume,
     dry_from, checkpoint_every, mpi); ColumnError on a bad one."""
-    return vars(parser().parse_args(argv))
+    ap = parser()
+    valued = {o for a in ap._actions if a.nargs is None and a.option_strings for o in a.option_strings}
+    joined, it = [], iter(argv)
+    for tok in it:  # an option's value is the next word, even one that starts with '-' (--set young=-5, --out -x)
+        if tok in valued:
+            nxt = next(it, None)
+            joined.append(tok if nxt is None else "%s=%s" % (tok, nxt))
+        else:
+            joined.append(tok)
+    return vars(ap.parse_args(joined))
 
 
 def build_params(a):

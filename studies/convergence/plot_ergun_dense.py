@@ -2,9 +2,9 @@
 # SPDX-License-Identifier: MIT
 """K / K_Ergun of the fixed dense bed against the lattice resolution, by both discharges.
 
-usage: /usr/bin/python3 scripts/plot_ergun_dense.py [CSV] [PNG]
+usage: /usr/bin/python3 studies/convergence/plot_ergun_dense.py [CSV] [PNG]
 (defaults docs/convergence/ergun_dense.csv and docs/convergence/ergun_dense.png; the CSV's rows are
-scripts/ergun_column.py runs: K_throughput_over_K_ergun uses the lattice's mass flux, K_over_K_ergun the
+studies/convergence/ergun_column.py runs: K_throughput_over_K_ergun uses the lattice's mass flux, K_over_K_ergun the
 fluid-weighted u_z of runs before session 9.) Writes the PNG through a temporary name."""
 import csv
 import os

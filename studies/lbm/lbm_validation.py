@@ -6,7 +6,7 @@ TRT with the default solid operator Eq. 28, TRT with Eq. 33), at several resolut
 call of build/bin/lbm-validate; the script writes <results>/lbm_validation.csv, a PNG plot of
 |relative error| against wall-clock time, and prints a Markdown table for the README.
 
-Usage: /usr/bin/python3 scripts/lbm_validation.py RESULTS_DIR [--bin build/bin/lbm-validate] [--quick]
+Usage: /usr/bin/python3 studies/lbm/lbm_validation.py RESULTS_DIR [--bin build/bin/lbm-validate] [--quick]
 (needs numpy + matplotlib: Debian's /usr/bin/python3)."""
 import argparse
 import csv
@@ -38,7 +38,7 @@ def run(binary, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("results", help="output folder for the CSV and PNG")
-    ap.add_argument("--bin", default=os.path.join(os.path.dirname(__file__), "..", "build", "bin", "lbm-validate"))
+    ap.add_argument("--bin", default=os.path.join(os.path.dirname(__file__), "..", "..", "build", "bin", "lbm-validate"))
     ap.add_argument("--quick", action="store_true", help="fewer resolutions (smoke test)")
     a = ap.parse_args()
     os.makedirs(a.results, exist_ok=True)

@@ -6,7 +6,7 @@ lattice mass flux: a free fluid whose discharge varies along z is not steady (a 
 a steady difference between the bed and the free fluid is the profile's fluid-fraction weighting of the
 bed's partly solid cells (README, the reference run).
 
-usage: /usr/bin/python3 scripts/plot_discharge_profile.py SNAPSHOT.h5 [SNAPSHOT.h5 ...] -o PNG
+usage: /usr/bin/python3 studies/reference/plot_discharge_profile.py SNAPSHOT.h5 [SNAPSHOT.h5 ...] -o PNG
        (PYTHONPATH=build/python)
 """
 import os
@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from fluidise.bed import bed_discharge
+from fluidise.bed import bed_discharge, bed_top
 from fluidise.snapshot import read_snapshot
 
 
@@ -36,7 +36,7 @@ def main(argv):
             print("plot_discharge_profile: %s: no fluid profile (%s)" % (path, e), file=sys.stderr)
             return 2
         z, q, p = (np.asarray(f[k]) for k in ("z", "discharge_velocity", "pressure"))
-        top = float(np.max(s["position"][:, 2] + s["radius"]))
+        top = bed_top(s["position"], s["radius"])
         qb = bed_discharge(z, q, 0.0, top)
         name = os.path.splitext(os.path.basename(path))[0]
         line, = ax_q.plot(1e3 * q, 1e3 * z, label="%s: bed %.3f, lattice mean %.3f mm/s" % (name, 1e3 * qb, 1e3 * q.mean()))

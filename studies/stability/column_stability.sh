@@ -4,9 +4,9 @@
 # and records its outcome (ran to the end, or stopped with which diagnostic), the DEM sub-steps per LBM
 # step and the wall time. Writes OUTDIR/stability.md (a Markdown table) and one log per case.
 #
-# usage: scripts/column_stability.sh [OUTDIR [CASE...]]   (default results/stability, all cases; ~20 min)
+# usage: studies/stability/column_stability.sh [OUTDIR [CASE...]]   (default results/stability, all cases; ~20 min)
 set -u
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 out="${1:-$root/results/stability}"
 shift || true
 only=" $* "

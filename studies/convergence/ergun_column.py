@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Pressure-driven flow through a fixed (frozen) YADE packing against Ergun's equation (150, 1.75).
 
-usage: yade -n -x scripts/ergun_column.py [OUTDIR] [--quick] [--models trt:0.56:nt,bgk:0.56:nt,...]
+usage: yade -n -x studies/convergence/ergun_column.py [OUTDIR] [--quick] [--models trt:0.56:nt,bgk:0.56:nt,...]
            [--cells N] [--deposition-mu MU] [--drho D1,D2,...]
 
 A polydisperse bed is deposited by gravity in YADE (periodic laterally, floor wall), then frozen. The
@@ -26,8 +26,10 @@ from yade import pack, utils
 from yade.wrapper import *  # noqa: F401,F403
 
 _here = os.path.dirname(os.path.abspath(inspect.getframeinfo(inspect.currentframe()).filename))
-sys.path.insert(0, os.path.join(_here, "..", "build", "python"))
+sys.path.insert(0, os.path.join(_here, "..", "..", "build", "python"))
 import fluidise.yade as fy  # noqa: E402
+from fluidise import _fluidise  # noqa: E402
+from fluidise import bed as fbed  # noqa: E402
 
 # ---- parameters (SI) ---------------------------------------------------------------------------
 P = dict(
@@ -100,24 +102,19 @@ def deposit():
     ids = [i for i in ids if i in touching]
     if loose:
         print("[ergun] removed %d grains without contacts" % len(loose), file=sys.stderr)
-    top = max(O.bodies[i].state.pos[2] + O.bodies[i].shape.radius for i in ids)
-    return ids, top
+    pos, r = grains(ids)
+    return ids, fbed.bed_top(pos, r)
+
+
+def grains(ids):
+    """(positions (n,3), radii (n)) of the grains [m]."""
+    return (np.array([tuple(O.bodies[i].state.pos) for i in ids]), np.array([O.bodies[i].shape.radius for i in ids]))
 
 
 def bed_properties(ids, z0, z1):
     """Porosity of the slab [z0, z1] (exact spherical segments) and the Sauter-mean diameter."""
-    vs = 0.0
-    d = []
-    for i in ids:
-        b = O.bodies[i]
-        r, z = b.shape.radius, b.state.pos[2]
-        d.append(2 * r)
-        lo, hi = max(z0, z - r), min(z1, z + r)
-        if hi > lo:  # volume of the sphere between two planes
-            f = lambda h: math.pi * (r * r * (h - z) - (h - z) ** 3 / 3.0)
-            vs += f(hi) - f(lo)
-    d = np.array(d)
-    return 1 - vs / (P["lateral"] ** 2 * (z1 - z0)), float((d ** 3).sum() / (d ** 2).sum())
+    pos, r = grains(ids)
+    return fbed.slab_porosity(pos, r, P["lateral"] ** 2, z0, z1), fbed.sauter_diameter(r)
 
 
 def run(ids, top, collision, tau, op, drho):
@@ -126,7 +123,7 @@ def run(ids, top, collision, tau, op, drho):
     nz = int(math.ceil((top + P["clear"]) / dx))
     H = nz * dx
     bed_h = top - P["clear"]
-    dt = (tau - 0.5) * dx * dx / (3 * P["nu"])
+    dt = _fluidise.lbm_time_step(tau, P["nu"], dx)
     dp = drho / 3.0 * P["rho_f"] * dx * dx / (dt * dt)
     gradient = dp / (P["rho_f"] * 9.81 * bed_h)
     eng = fy.PsmEngine(O, domain=((0, 0, 0), (L, L, H)), fluid=dict(rho=P["rho_f"], nu=P["nu"]), resolution=dx,
@@ -171,13 +168,12 @@ def main():
     ids, top = deposit()
     bed_h = top - P["clear"]
     n, d32 = bed_properties(ids, P["clear"] + 0.2 * bed_h, top - 0.2 * bed_h)
-    mu = P["rho_f"] * P["nu"]
     print("[ergun] bed of %d grains, height %.2f mm, porosity %.4f (middle 60 %%), d32 %.3f mm"
           % (len(ids), bed_h * 1e3, n, d32 * 1e3), file=sys.stderr, flush=True)
     rows = []
 
     def ergun_at(U):  # Ergun's -dp/dz [Pa/m] at superficial velocity U [m/s] (array or number)
-        return 150 * mu * U * (1 - n) ** 2 / (n ** 3 * d32 ** 2) + 1.75 * P["rho_f"] * U * U * (1 - n) / (n ** 3 * d32)
+        return fbed.ergun_gradient(U, n, d32, P["rho_f"], P["nu"])
 
     for collision, tau, op in models:
         for drho in P["lattice_drho"]:

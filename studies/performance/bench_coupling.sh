@@ -6,11 +6,11 @@
 # stream + force sums) measured in that run, and the split projected to the paper's sub-cycling ratio
 # (E = 70 GPa: n_sub from the same DEM step rule) with the DEM cost per step measured here.
 #
-# usage: scripts/bench_coupling.sh [OUTDIR] [N_GRAINS] [--set KEY=VALUE ...]   (default results/bench-coupling,
+# usage: studies/performance/bench_coupling.sh [OUTDIR] [N_GRAINS] [--set KEY=VALUE ...]   (default results/bench-coupling,
 #        3000; e.g. --set dem_step=pwave for the P-wave DEM step, --set young=3e7)
-#        scripts/bench_coupling.sh --from RUN_DIR         (the hydrostatic stage of an existing column run)
+#        studies/performance/bench_coupling.sh --from RUN_DIR         (the hydrostatic stage of an existing column run)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 if [ "${1:-}" = "--from" ]; then
   out="$2"
 else

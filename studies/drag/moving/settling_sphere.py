@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Single sphere settling in a closed box (ten Cate et al. 2002, Phys. Fluids 14:4012), coupled through YADE.
 
-usage: yade -n -x scripts/settling_sphere.py [OUTDIR] [--cases E1,E2,E3,E4] [--resolutions 5,6,9,12]
+usage: yade -n -x studies/drag/moving/settling_sphere.py [OUTDIR] [--cases E1,E2,E3,E4] [--resolutions 5,6,9,12]
                                            [--setting COLLISION:TAU:SOLID_OPERATOR:WEIGHTING:RADIUS_SHIFT[:OVERD][,...]]
 
 For each silicone oil and each resolution (cells per diameter) the sphere is released from rest and
@@ -32,7 +32,7 @@ from yade.wrapper import *  # noqa: F401,F403
 
 # run from the build tree unless the package is installed (yade's __file__ is not this script's)
 _here = os.path.dirname(os.path.abspath(inspect.getframeinfo(inspect.currentframe()).filename))
-sys.path.insert(0, os.path.join(_here, "..", "build", "python"))
+sys.path.insert(0, os.path.join(_here, "..", "..", "..", "build", "python"))
 import fluidise.yade as fy  # noqa: E402
 
 # ---- parameters (SI) ---------------------------------------------------------------------------

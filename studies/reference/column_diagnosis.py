@@ -2,7 +2,7 @@
 """Why a column's Z at rest and its sliding fraction differ from the paper's: the counting conventions,
 the rattlers, the deposition's equilibrium and the sliding tolerance, measured on a finished column run.
 
-usage: /usr/bin/python3 scripts/column_diagnosis.py RUN_DIR [RUN_DIR ...] [-o OUT.md]
+usage: /usr/bin/python3 studies/reference/column_diagnosis.py RUN_DIR [RUN_DIR ...] [-o OUT.md]
 
 For each run (its hydrostatic snapshot and its onset state, the layers of its analysis plan; a run still
 going, without summary.json, gives its latest completed stage instead of the onset state):
@@ -34,7 +34,7 @@ TOLERANCES = (1e-3, 1e-2, 5e-2, 0.1)
 
 
 def cli():
-    return os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+    return os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "..", "build", "bin", "fluidise")
 
 
 def analyse(snaps, plan, reference, extra):

@@ -2,7 +2,7 @@
 """The fluidisation column's error against run time: a ladder of settings, one change at a time from a
 base case (the demo preset), each run to its end, then one table, one figure and a conclusion.
 
-usage: /usr/bin/python3 scripts/column_convergence.py OUT [--only NAME,...] [--list] [--report]
+usage: /usr/bin/python3 studies/convergence/column_convergence.py OUT [--only NAME,...] [--list] [--report]
            [--reanalyse] [--yade yade] [--jobs 2]
 (--report: the table, figure and conclusion of what has finished; --reanalyse: first the analysis and
 the summary of every finished run again, with the current code)
@@ -31,7 +31,8 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "fluidisation_column.py")
+ROOT = os.path.join(HERE, "..", "..")
+SCRIPT = os.path.join(ROOT, "scripts", "fluidisation_column.py")
 
 # ---- the ladder: (name, ladder, value, --set overrides, dry state from, extra args) -------------------
 # The base case is the demo preset (2000 grains, E = 0.3 MPa, 5 cells per d_min, BGK tau 0.56 with the
@@ -180,7 +181,7 @@ def record(out, run):
 
 
 # Rates of an idle 2-core machine (measured 15 Dec 2026): YADE's Hertz-Mindlin step 1.6 us per grain-step
-# (scripts/bench_coupling.sh, 2000 grains, -j2); the lattice 34 MLUPS (lbm-bench PSM bed, 2 threads) and
+# (studies/performance/bench_coupling.sh, 2000 grains, -j2); the lattice 34 MLUPS (lbm-bench PSM bed, 2 threads) and
 # the sphere mapping as long again (the coupled split of bench_coupling: mapping 21 ms, LBM 23 ms per step).
 US_PER_GRAIN_STEP = 1.6
 LATTICE_CELLS_PER_S = 34e6 / 2
@@ -219,7 +220,7 @@ def stop_reason(log):
 
 def rest_z(d, meta):
     """Z of the analysed layers of the hydrostatic snapshot (a run stopped after it)."""
-    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(ROOT, "build", "bin", "fluidise")
     plan = meta["bed"]["plan"]
     r = subprocess.run([exe, "analyse", meta["snapshots"][0], "--layers", str(plan["layers"]), "--exclude-bottom",
                         repr(plan["boundary"]), "--format", "json"], capture_output=True, text=True)
@@ -236,7 +237,7 @@ def reanalyse(out, name):
         meta = json.load(f)
     if meta["completed"] < len(meta["params"]["stages"]):
         return
-    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(HERE, "..", "build", "bin", "fluidise")
+    exe = os.environ.get("FLUIDISE_CLI") or os.path.join(ROOT, "build", "bin", "fluidise")
     from fluidise import column_report
     try:
         series = column_report.analyse_series(exe, meta["snapshots"], meta["bed"]["plan"], d)

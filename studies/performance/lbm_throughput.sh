@@ -6,9 +6,9 @@
 #   step_psm_ms= remap_moving_ms=
 # Wall-clock numbers: run it only on an idle machine (no build, no column run). It refuses to start when
 # the 1-minute load average exceeds 0.5 unless FORCE=1.
-# usage: scripts/lbm_throughput.sh [BUILD_DIR (default build)] [N (200)] [STEPS (20)]
+# usage: studies/performance/lbm_throughput.sh [BUILD_DIR (default build)] [N (200)] [STEPS (20)]
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build}"
 bin="$build/bin/lbm-bench"
 [ -x "$bin" ] || { echo "lbm_throughput: $bin not found: build it first (cmake --build $build --target lbm-bench)" >&2; exit 2; }

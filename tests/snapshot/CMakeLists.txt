@@ -8,6 +8,13 @@ fluidise_add_gtest(snapshot_tests
   SOURCES SnapshotIOTest.cpp SnapshotBrokenFileTest.cpp ValidateTest.cpp FluidFieldTest.cpp
   LIBS snapshot hdf5::hdf5
   LABELS "unit;analysis")
+# the reader's direct and HDF5 paths on other writers' layouts, and a file of the previous writer
+fluidise_add_gtest(snapshot_read_path_tests
+  SOURCES ReadPathTest.cpp
+  LIBS snapshot hdf5::hdf5
+  LABELS "unit;analysis")
+target_compile_definitions(snapshot_read_path_tests PRIVATE
+                           FLUIDISE_SNAPSHOT_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/snapshot")
 fluidise_add_gtest(importer_tests
   SOURCES LiggghtsReaderTest.cpp
   LIBS importers ZLIB::ZLIB

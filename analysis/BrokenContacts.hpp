@@ -12,7 +12,7 @@
 
 namespace analysis {
 
-//! B_R = 100 * broken / reference incidences (DESIGN.md; Haq et al. 2023). The reference incidences of
+//! B_R = 100 * broken / reference incidences (docs/design.md, "Metric conventions"; Haq et al. 2023). The reference incidences of
 //! a group are the reference contacts counted once per incident particle that lies in the group in the
 //! reference snapshot (binned with the reference's own layers); an incidence is broken when the pair of
 //! particle ids has no contact in the current network (a particle missing from the current snapshot

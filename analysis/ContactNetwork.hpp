@@ -11,7 +11,7 @@
 
 namespace analysis {
 
-//! Contacts of one snapshot that the metrics use (DESIGN.md "Metric conventions"): particle-particle
+//! Contacts of one snapshot that the metrics use (docs/design.md, "Metric conventions"): particle-particle
 //! contacts with a positive (compressive) normal force, fn = -F_n . n > 0 with F_n the normal force
 //! on id1 and n the unit normal from id1 to id2. Wall contacts and contacts carrying no or a tensile
 //! normal force are dropped. Incidences are stored per particle in CSR form (offsets + contact ids).

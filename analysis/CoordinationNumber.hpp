@@ -11,7 +11,7 @@
 
 namespace analysis {
 
-//! Z = sum over the group's particles of n_c(p) / N_p = 2 N_c / N_p (DESIGN.md; Haq et al. 2023),
+//! Z = sum over the group's particles of n_c(p) / N_p = 2 N_c / N_p (docs/design.md, "Metric conventions"; Haq et al. 2023),
 //! where n_c(p) counts p's contacts with any particle, inside the group or not. N_c is therefore half
 //! the incidences of the group's particles (a contact across a slab face counts 1/2). Z_d50 and Z_d85
 //! are the same mean over the group's particles of diameter d >= d50 resp. d >= d85, with d50, d85 the

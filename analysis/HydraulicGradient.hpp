@@ -10,7 +10,7 @@
 
 namespace analysis {
 
-//! i_hyd = (p_bottom - p_top) / (rho_f g h) (DESIGN.md) with p the excess pore pressure of /fluid
+//! i_hyd = (p_bottom - p_top) / (rho_f g h) (docs/design.md, "Metric conventions") with p the excess pore pressure of /fluid
 //! interpolated linearly in profile_z at the slab's lower and upper faces (held constant beyond the
 //! profile's ends), g = |gravity| and h the slab height; for the whole bed it is the overall gradient
 //! i_o between the bed's floor and top. Needs the layering axis along z.

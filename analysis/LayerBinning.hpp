@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /*! \file LayerBinning.hpp
-    \brief Particles -> horizontal slabs (DESIGN.md "Metric conventions", Layers). */
+    \brief Particles -> horizontal slabs (docs/design.md, "Layers" of "Metric conventions"). */
 #pragma once
 
 #include <cstdint>

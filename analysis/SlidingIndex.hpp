@@ -11,7 +11,7 @@
 
 namespace analysis {
 
-//! Si = |f_t| / (mu f_n) per contact (Haq et al. 2023; DESIGN.md), the mobilised fraction of Coulomb
+//! Si = |f_t| / (mu f_n) per contact (Haq et al. 2023; docs/design.md, "Metric conventions"), the mobilised fraction of Coulomb
 //! friction; a contact slides when Si >= 1 - tolerance. A frictionless contact (mu = 0) is at its
 //! Coulomb limit by definition: Si = 1, sliding. Layer statistics count each contact once per
 //! incident particle of the group (as Z does): Sc = sliding incidences / incidences. Strong contacts

@@ -11,7 +11,7 @@
 
 namespace analysis {
 
-//! Ms = (group particles with n_c >= 4) / N_p (DESIGN.md; Haq et al. 2023: a grain needs at least four
+//! Ms = (group particles with n_c >= 4) / N_p (docs/design.md, "Metric conventions"; Haq et al. 2023: a grain needs at least four
 //! contacts to be stable in 3D; Ms ~ 0.75 at the onset of fluidisation).
 class StableFraction {
 public:

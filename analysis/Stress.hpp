@@ -12,12 +12,12 @@
 
 namespace analysis {
 
-//! Love-Weber (Christoffersen, Mehrabadi & Nemat-Nasser 1981; DESIGN.md) average stress of a group,
+//! Love-Weber (Christoffersen, Mehrabadi & Nemat-Nasser 1981; docs/design.md, "Metric conventions") average stress of a group,
 //! sigma_ab = -(1/V) sum over group particles p, over their contacts c, of (x_c - x_p)_a f_b with f
 //! the force on p (normal + tangential) and x_c - x_p taken with the minimum image on periodic axes.
 //! Compression is positive; V is the slab volume between the lateral walls (area x slab height; the
 //! bed volume for the whole bed). The tensor is not symmetrised: a = branch, b = force component,
-//! the order of LIGGGHTS's stress/atom. Wall contacts are excluded (DESIGN.md). K is the lateral
+//! the order of LIGGGHTS's stress/atom. Wall contacts are excluded (docs/design.md, "Metric conventions"). K is the lateral
 //! over axial ratio: K = (sigma_uu + sigma_vv) / (2 sigma_aa), a the layering axis (z: K = (xx+yy)/(2zz)).
 class Stress {
 public:

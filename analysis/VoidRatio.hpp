@@ -10,7 +10,7 @@
 
 namespace analysis {
 
-//! e = (V - Vs) / Vs (DESIGN.md) with V the slab volume between the lateral walls and Vs the exact
+//! e = (V - Vs) / Vs (docs/design.md, "Metric conventions") with V the slab volume between the lateral walls and Vs the exact
 //! volume of the spheres inside the slab: a sphere crossing a slab face contributes the segment between
 //! the two faces, from the cap volume pi h^2 (3r - h) / 3 of a cap of height h. Spheres are taken as
 //! lying inside the lateral walls (no caps against them); on a periodic lateral axis this is exact.

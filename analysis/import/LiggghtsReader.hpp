@@ -3,7 +3,7 @@
     \brief LIGGGHTS 3.8 text dumps (dump custom atoms, dump local pair/gran/local and wall/gran/local)
     -> Snapshot. Plain or gzipped files (detected from the content; any name).
 
-Conventions of the conversion (DESIGN.md "Snapshot format"):
+Conventions of the conversion (docs/design.md, "Snapshot format"):
 - Atoms: columns found by header name: id, x, y, z, radius required; vx vy vz and omegax omegay
   omegaz optional (all three or none; zero when absent); mass, else density, else
   LiggghtsOptions::density. type and any other column are ignored.

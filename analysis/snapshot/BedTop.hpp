@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /*! \file BedTop.hpp
-    \brief The one definition of a granular bed's top (DESIGN.md "Metric conventions", Layers): the
+    \brief The one definition of a granular bed's top (docs/design.md, "Layers" of "Metric conventions"): the
     highest particle top, max over the particles of x_axis + r. Used by the analysis's layer binning,
     and, through the Python module, by the coupled column (seepage region, bed height, porosity). */
 #pragma once

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /*! \file SnapshotIO.hpp
-    \brief Read, write and validate HDF5 snapshots (schema v1, DESIGN.md "Snapshot format"). */
+    \brief Read, write and validate HDF5 snapshots (schema v1, docs/design.md, "Snapshot format"). */
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /*! \file SnapshotSchema.hpp
     \brief Names of the groups, datasets and attributes of the HDF5 snapshot, schema version 1.
-    The single source of truth for the format (DESIGN.md "Snapshot format"). */
+    The single source of truth for the format (docs/design.md, "Snapshot format"). */
 #pragma once
 
 namespace snapshot::schema {

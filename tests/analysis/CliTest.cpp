@@ -36,7 +36,7 @@ protected:
 
 } // namespace
 
-// Reference: the exit-code contract of issue #2 section 5 (0 / 2 / 1).
+// Reference: the exit-code contract of analysis/README.md (0 / 2 / 1).
 TEST_F(Cli, UsageErrorsExitWith2) {
     EXPECT_EQ(fluidise("").code, 2);
     EXPECT_EQ(fluidise("frobnicate").code, 2);
@@ -108,7 +108,7 @@ TEST_F(Cli, BadInputExitsWith1AndWritesNothing) {
 }
 
 // Reference: the hand network's answers (HandNetworkTest): Z = 7/3, Sc = 3/7, R = 5/12 per layer;
-// JSON keys of issue #2; B_R appears with --reference (0 % against itself); CSV has n_L + 1 rows.
+// JSON keys of analysis/README.md; B_R appears with --reference (0 % against itself); CSV has n_L + 1 rows.
 TEST_F(Cli, AnalyseWritesJsonAndCsv) {
     auto r = fluidise("analyse hand.h5 --layers 2 -o out.json");
     ASSERT_EQ(r.code, 0) << r.err;

@@ -53,7 +53,7 @@ TEST(ContactNetwork, RejectsUnknownIds) {
     EXPECT_THROW(ContactNetwork{s}, std::invalid_argument);
 }
 
-// Reference: forces are stored on id1 (DESIGN.md); id2 feels the opposite force. Exact.
+// Reference: forces are stored on id1 (docs/design.md, "Snapshot format"); id2 feels the opposite force. Exact.
 TEST(ContactNetwork, ForceOnSecondParticleIsOpposite) {
     const auto s = fixtures::makeHandNetwork();
     const ContactNetwork net(s);

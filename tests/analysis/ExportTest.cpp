@@ -212,7 +212,7 @@ TEST(SnapshotViews, LayersComeFromTheReference) {
     EXPECT_EQ(values(v.getParticles().pointData, "layer"), (std::vector<double>{1, 1, 1, 0, 0, 0}));
 }
 
-// Reference: minimum image (DESIGN.md /domain periodic): every contact line of a periodic simple
+// Reference: minimum image (docs/design.md, "Snapshot format": /domain periodic): every contact line of a periodic simple
 // cubic lattice of touching spheres is 2r long, including those across the periodic faces.
 TEST(SnapshotViews, PeriodicContactLinesUseTheMinimumImage) {
     const double r = 0.5;

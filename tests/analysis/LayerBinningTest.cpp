@@ -20,7 +20,7 @@ snapshot::Snapshot column(const std::vector<double>& z) {
 }
 } // namespace
 
-// Reference: DESIGN.md Layers. Slabs of height 1 on [0, 4]; a centre on an inner face belongs to the
+// Reference: docs/design.md, "Layers". Slabs of height 1 on [0, 4]; a centre on an inner face belongs to the
 // slab above (half-open [zMin, zMax)); the top face is closed; outside -> 0. Exact binary values.
 TEST(LayerBinning, AssignsCentresAtFacesToTheSlabAbove) {
     const auto s = column({0.0, 0.999, 1.0, 2.0, 3.0, 4.0, -0.1, 4.1});
@@ -61,7 +61,7 @@ TEST(LayerBinning, FacesAreConsistentWithReportedBounds) {
     }
 }
 
-// Reference: default bounds are the box floor and max(z + r) (DESIGN.md); the excluded bottom slab
+// Reference: default bounds are the box floor and max(z + r) (docs/design.md, "Layers"); the excluded bottom slab
 // shifts the lowest counted face; values exact in binary.
 TEST(LayerBinning, DefaultBoundsAndExcludedBottom) {
     const auto s = column({0.25, 1.0, 3.49});

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// LayerAnalysis + LayerTable: JSON structure (issue #2 section 5) and CSV layout; absent metrics are
+// LayerAnalysis + LayerTable: JSON structure (analysis/README.md, "JSON output") and CSV layout; absent metrics are
 // absent keys / columns; the JSON reader as the writer's inverse.
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ LayerTable analyse(const snapshot::Snapshot& s, MetricSet m, const snapshot::Sna
 }
 } // namespace
 
-// Reference: the JSON structure of issue #2 section 5, layer 1 on top; values are the hand network's
+// Reference: the JSON structure of analysis/README.md, "JSON output", layer 1 on top; values are the hand network's
 // (HandNetworkTest): Z 7/3, N_c 3.5. Keys of absent inputs (B_R without reference, i_hyd without
 // /fluid) are absent.
 TEST(LayerTable, JsonStructure) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The optional /fluid/field group (DESIGN.md "Snapshot format"): float32 fields written and read back
+// The optional /fluid/field group (docs/design.md, "Snapshot format"): float32 fields written and read back
 // bit for bit, deflate-compressed, absent without breaking older files, and refused with a message
 // naming the dataset or attribute when broken (the reader rules of SnapshotIO.hpp).
 #include <gmock/gmock.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // readSnapshot on deliberately broken files, each made from a valid file with the HDF5 C API.
-// Reference: the error list of DESIGN.md "Snapshot format" and SnapshotIO.hpp; every case must
+// Reference: the error list of docs/design.md, "Snapshot format" and SnapshotIO.hpp; every case must
 // throw SnapshotError whose message names the file and the dataset/attribute (exact substrings).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

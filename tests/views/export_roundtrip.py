@@ -175,7 +175,7 @@ def check_fluid(path, snap_path, coupler):
     assert np.array_equal(u, f["velocity"])
     eps = pd["solid_fraction"].reshape(nz, ny, nx).transpose(2, 1, 0)
     assert np.array_equal(eps, coupler.fluid_field()["solid_fraction"])
-    # solid volume = the grains' volume to the PSM mapping accuracy (DESIGN.md: < 1e-3)
+    # solid volume = the grains' volume to the PSM mapping accuracy (docs/design.md, "Lattice Boltzmann with partially saturated cells": < 1e-3)
     vol = eps.sum(dtype=np.float64) * DX ** 3
     assert abs(vol / (NX * NY * NZ * 4 / 3 * np.pi * R ** 3) - 1) < 1e-3, vol
     # the seepage's mean gradient is in the excess pressure: the bottom exceeds the top

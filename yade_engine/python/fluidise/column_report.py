@@ -105,7 +105,7 @@ def flow_curve(meta):
     """Darcy conductivity K = q / i [m/s] from the stages below Terzaghi's i_cr (least squares through
     the origin) and Kozeny-Carman's and Ergun's at the bed's porosity and Sauter diameter. q is the bed's
     throughput (the lattice's mass flux, StageRow.q_throughput) where every such stage has it, else the
-    fluid-weighted discharge (runs before session 9), which undercounts the flow through partly solid cells;
+    fluid-weighted discharge (older runs store no throughput), which undercounts the flow through partly solid cells;
     ``discharge`` names which, and K_darcy_weighted is the weighted discharge's K in either case."""
     from . import bed as fbed
     rows = meta["rows"]

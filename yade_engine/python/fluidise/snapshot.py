@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Gather YADE's state into schema-v1 arrays and write a snapshot through the C++ snapshot library.
 
-Conventions (DESIGN.md "Snapshot format"): YADE stores ``phys.normalForce``/``phys.shearForce`` as the
+Conventions (docs/design.md, "Snapshot format"): YADE stores ``phys.normalForce``/``phys.shearForce`` as the
 force on body id2 (``Law2`` applies ``-(Fn + Fs)`` to id1 and ``+(Fn + Fs)`` to id2) and ``geom.normal``
 from id1 to id2. The snapshot wants the force ON id1 with the normal from 1 to 2, so a sphere-sphere
 contact is written as (id1, id2, n, -Fn, -Fs). A sphere-wall contact is written with the sphere as id1,

@@ -45,6 +45,7 @@ if(TARGET _analysis AND TARGET fluidise)
   add_test(NAME analysis_python_api
            COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_api.py
                    ${CMAKE_BINARY_DIR}/tests/liggghts-small $<TARGET_FILE:fluidise> ${PROJECT_SOURCE_DIR}/tests/data/snapshot
+                   ${PROJECT_SOURCE_DIR}/analysis/README.md
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   set_tests_properties(analysis_python_api PROPERTIES LABELS "analysis;liggghts" FIXTURES_REQUIRED liggghts_small
     TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR};OMP_NUM_THREADS=1;MPLBACKEND=Agg")

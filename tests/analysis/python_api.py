@@ -11,8 +11,9 @@
   to a tolerance: both run the same C++ objects and print the same doubles with the shortest round-trip
   representation, which Python's float() reads back bit for bit;
 - the report's analyse_series writes series.json and layers.csv byte for byte as the CLI does;
-- bad arrays raise ValueError naming the argument (shape, NaN, negative radius, ids out of range).
-usage: python_api.py LIGGGHTS_DIR FLUIDISE_EXE DATA_DIR
+- bad arrays raise ValueError naming the argument (shape, NaN, negative radius, ids out of range);
+- the worked example of analysis/README.md runs on that packing and draws its plot.
+usage: python_api.py LIGGGHTS_DIR FLUIDISE_EXE DATA_DIR README
 """
 import json
 import os
@@ -26,7 +27,7 @@ import numpy as np
 import fluidise.analysis as fa
 from fluidise import column_report
 
-LIGGGHTS, EXE, DATA = sys.argv[1:4]
+LIGGGHTS, EXE, DATA, README = sys.argv[1:5]
 failures = []
 
 
@@ -201,11 +202,40 @@ def liggghts_packing(tmp):
             check(f.read() == g.read(), "report %s is byte for byte the CLI's" % mine)
 
 
+def readme_example(tmp):
+    """The python block after the "example: liggghts" marker of analysis/README.md, run in a folder holding
+    the fixture's dumps: it must draw layers.png and print the bed's Z, R and e."""
+    import contextlib
+    import io
+    import shutil
+    with open(README) as f:
+        text = f.read()
+    start = text.index("```python", text.index("<!-- example: liggghts")) + len("```python")
+    code = text[start:text.index("```", start)]
+    check(len(code.strip().splitlines()) <= 20, "the README example stays short")
+    work = os.path.join(tmp, "example")
+    os.makedirs(work)
+    for f in ("atoms.dump", "pairs.dump", "walls.dump", "walls.stl"):
+        shutil.copy(os.path.join(LIGGGHTS, f), work)
+    here = os.getcwd()
+    out = io.StringIO()
+    try:
+        os.chdir(work)
+        with warnings.catch_warnings(), contextlib.redirect_stdout(out):
+            warnings.simplefilter("ignore", fa.AnalysisWarning)
+            exec(compile(code, "analysis/README.md example", "exec"), {})
+    finally:
+        os.chdir(here)
+    check(os.path.getsize(os.path.join(work, "layers.png")) > 10000, "the example draws layers.png")
+    check(out.getvalue().startswith("bed: Z = "), "the example prints the bed: %r" % out.getvalue())
+
+
 def main():
     hand_network()
     bad_arrays()
     with tempfile.TemporaryDirectory() as tmp:
         liggghts_packing(tmp)
+        readme_example(tmp)
     if failures:
         print("%d failure(s)" % len(failures))
         return 1

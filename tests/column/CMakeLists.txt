@@ -88,6 +88,18 @@ add_test(NAME column_single_definitions
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_single_definitions.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(column_single_definitions PROPERTIES LABELS "column;quick")
 
+# The test preset from an install outside the tree (cmake --install into a scratch prefix, the entry script
+# copied where no build/ is beside it, no $FLUIDISE_CLI): serial to its report, and --mpi's start-up.
+find_program(MPIEXEC_EXECUTABLE NAMES mpiexec mpirun)
+set(mpiexec_arg)
+if(MPIEXEC_EXECUTABLE)
+  set(mpiexec_arg ${MPIEXEC_EXECUTABLE})
+endif()
+add_test(NAME column_installed
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${YADE_EXECUTABLE} ${dir}/installed ${mpiexec_arg})
+set_tests_properties(column_installed PROPERTIES LABELS "column;yade" TIMEOUT 1800)
+
 # Bad parameters and files: a message naming them, exit status 2, nothing written (real YADE).
 add_test(NAME column_bad_input COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_bad_input.py
          ${YADE_EXECUTABLE} ${script} ${dir}/bad-input)

@@ -10,10 +10,12 @@
 // machine's load during the run affects both; the ratio is the median of the per-round ratios.
 // Usage: lbm-bench-drag PACKING_FILE [rounds (default 7)] [steps per block (default 40)]
 // Last line (machine-readable): step_baseline_ms= step_corrected_ms= ratio_median= ratio_min= ratio_max=
+// cpu_ratio_median= cpu_ratio_min= cpu_ratio_max=
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <random>
@@ -30,6 +32,14 @@ namespace {
 
 double seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+//! CPU time of the process [s]: on a loaded machine a single-thread run's CPU time per step is not inflated
+//! by the time slices other processes take, as its wall time is.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 struct Bed {
@@ -68,7 +78,7 @@ struct Case {
   std::unique_ptr<LbmSolver> solver;
   std::vector<Real> pos;
   std::size_t solidCells = 0;
-  std::vector<double> msPerStep;
+  std::vector<double> msPerStep, cpuMsPerStep;
 };
 
 SolverParams paramsFor(const Bed& bed, const Setting& s) {
@@ -86,17 +96,18 @@ SolverParams paramsFor(const Bed& bed, const Setting& s) {
 
 //! steps coupled steps: every sphere moved by a small random displacement (a few 1e-3 cells, the order of
 //! a grain's motion in one LBM step near the onset), re-mapped, one PSM step.
-double coupledBlock(Case& c, const Bed& bed, std::mt19937& rng, int steps) {
+void coupledBlock(Case& c, const Bed& bed, std::mt19937& rng, int steps) {
   std::uniform_real_distribution<Real> jiggle(-2e-3, 2e-3);
   const std::size_t np = bed.radius.size();
   const std::vector<Real> vel(3 * np, 0.0);
-  const double t0 = seconds();
+  const double t0 = seconds(), c0 = cpuSeconds();
   for (int s = 0; s < steps; ++s) {
     for (std::size_t k = 0; k < c.pos.size(); ++k) c.pos[k] = bed.pos[k] + jiggle(rng);
     c.solver->setParticles(np, c.pos.data(), vel.data(), nullptr, bed.radius.data());
     c.solver->step();
   }
-  return (seconds() - t0) / steps;
+  c.msPerStep.push_back(1e3 * (seconds() - t0) / steps);
+  c.cpuMsPerStep.push_back(1e3 * (cpuSeconds() - c0) / steps);
 }
 
 double median(std::vector<double> v) {
@@ -134,7 +145,7 @@ int main(int argc, char** argv) {
     const std::size_t np = bed.radius.size();
     const std::vector<Real> vel(3 * np, 0.0);
     for (const Setting& s : settings) {
-      cs.push_back(Case{s, std::make_unique<LbmSolver>(paramsFor(bed, s)), bed.pos, 0, {}});
+      cs.push_back(Case{s, std::make_unique<LbmSolver>(paramsFor(bed, s)), bed.pos, 0, {}, {}});
       Case& c = cs.back();
       c.solver->initialiseEquilibrium(1.0, Vec3(0, 0, 0));
       c.solver->setParticles(np, c.pos.data(), vel.data(), nullptr, bed.radius.data());
@@ -145,18 +156,24 @@ int main(int argc, char** argv) {
                 "%d rounds of %d coupled steps per setting\n",
                 pk.source.c_str(), np, bed.n, bed.dMin, rounds, steps);
     std::mt19937 rng(7);
-    std::vector<double> ratio;
+    std::vector<double> ratio, cpuRatio;
     for (int r = 0; r < rounds; ++r) {
-      for (Case& c : cs) c.msPerStep.push_back(1e3 * coupledBlock(c, bed, rng, steps));
+      for (Case& c : cs) coupledBlock(c, bed, rng, steps);
       ratio.push_back(cs[1].msPerStep.back() / cs[0].msPerStep.back());
+      cpuRatio.push_back(cs[1].cpuMsPerStep.back() / cs[0].cpuMsPerStep.back());
     }
     for (const Case& c : cs)
-      std::printf("  %-40s %8.3f ms per coupled step (median of %d blocks), %zu cells with solid\n", c.set.name,
-                  median(c.msPerStep), rounds, c.solidCells);
+      std::printf("  %-40s %8.3f ms wall, %8.3f ms CPU per coupled step (medians of %d blocks), %zu cells with "
+                  "solid\n", c.set.name, median(c.msPerStep), median(c.cpuMsPerStep), rounds, c.solidCells);
     const auto [lo, hi] = std::minmax_element(ratio.begin(), ratio.end());
-    std::printf("corrected / baseline: median %.3f (rounds %.3f .. %.3f)\n", median(ratio), *lo, *hi);
-    std::printf("step_baseline_ms=%.4f step_corrected_ms=%.4f ratio_median=%.4f ratio_min=%.4f ratio_max=%.4f\n",
-                median(cs[0].msPerStep), median(cs[1].msPerStep), median(ratio), *lo, *hi);
+    const auto [clo, chi] = std::minmax_element(cpuRatio.begin(), cpuRatio.end());
+    std::printf("corrected / baseline: wall time median %.3f (rounds %.3f .. %.3f), CPU time median %.3f (rounds "
+                "%.3f .. %.3f; the measure on a loaded machine when run on one thread)\n",
+                median(ratio), *lo, *hi, median(cpuRatio), *clo, *chi);
+    std::printf("step_baseline_ms=%.4f step_corrected_ms=%.4f ratio_median=%.4f ratio_min=%.4f ratio_max=%.4f "
+                "cpu_ratio_median=%.4f cpu_ratio_min=%.4f cpu_ratio_max=%.4f\n",
+                median(cs[0].msPerStep), median(cs[1].msPerStep), median(ratio), *lo, *hi, median(cpuRatio), *clo,
+                *chi);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lbm-bench-drag: %s\n", e.what());
     return 1;

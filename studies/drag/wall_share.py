@@ -66,9 +66,12 @@ def stage_balance(run, snap, summary):
 
 
 def run_rows(run):
-    with open(os.path.join(run, "series.json")) as f:
+    """The rows of one run: its report (RUN/series.json, summary.json) or, for a run that stopped early, the
+    partial report of its completed stages (python3 -m fluidise.column_report RUN --partial: RUN/partial/)."""
+    report = run if os.path.exists(os.path.join(run, "series.json")) else os.path.join(run, "partial")
+    with open(os.path.join(report, "series.json")) as f:
         series = json.load(f)
-    with open(os.path.join(run, "summary.json")) as f:
+    with open(os.path.join(report, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(run, "stages.csv")) as f:
         stages = list(csv.DictReader(f))

@@ -39,9 +39,10 @@ add_test(NAME column_compact_resume
 add_test(NAME column_carry
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_carry.py ${PROJECT_SOURCE_DIR}
                  ${dir}/compact-resume/full ${dir}/carry)
-# Runs side by side (scripts/compare_columns.py) on the unbroken run's report.
+# Runs side by side (scripts/compare_columns.py): the unbroken run's report against the frictionless one's.
 add_test(NAME column_compare
-         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_columns.py ${dir}/unbroken ${dir}/compare)
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_columns.py ${dir}/unbroken
+                 ${dir}/frictionless ${dir}/compare)
 # The report of a run still going (fluidise.column_report --partial) on the unbroken run's stages.
 add_test(NAME column_partial_report
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_partial_report.py ${dir}/unbroken ${dir}/partial)
@@ -52,9 +53,10 @@ add_test(NAME column_overburden
 add_test(NAME column_buoyant_deposition
          COMMAND sh -c "rm -rf '${dir}/buoyant' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set deposition_buoyancy=True --stop-after 0 --out '${dir}/buoyant' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_overburden.py' '${dir}/buoyant' --buoyant")
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden column_compare
+set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden
                      column_compact_resume PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
+set_tests_properties(column_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
 set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
 set_tests_properties(column_compact_resume PROPERTIES FIXTURES_SETUP column_compact_resumed)
 set_tests_properties(column_carry PROPERTIES FIXTURES_REQUIRED column_compact_resumed)

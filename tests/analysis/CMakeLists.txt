@@ -50,3 +50,12 @@ if(TARGET _analysis AND TARGET fluidise)
   set_tests_properties(analysis_python_api PROPERTIES LABELS "analysis;liggghts" FIXTURES_REQUIRED liggghts_small
     TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${FLUIDISE_PYTHON_DIR};OMP_NUM_THREADS=1;MPLBACKEND=Agg")
 endif()
+
+# fluidise.analysis.from_yade on a live YADE scene (a 3x3x3 stack with counted contacts)
+find_program(YADE_EXECUTABLE yade)
+if(TARGET _analysis AND YADE_EXECUTABLE)
+  add_test(NAME analysis_yade_scene COMMAND ${YADE_EXECUTABLE} -n -x ${CMAKE_CURRENT_SOURCE_DIR}/yade_scene.py
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set_tests_properties(analysis_yade_scene PROPERTIES LABELS "analysis;yade" TIMEOUT 120
+    ENVIRONMENT "FLUIDISE_PYTHON_DIR=${FLUIDISE_PYTHON_DIR};OMP_NUM_THREADS=1")
+endif()

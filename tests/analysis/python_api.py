@@ -167,6 +167,11 @@ def liggghts_packing(tmp):
     cols = lines[head].split()[2:]
     cn = np.array([float(l.split()[cols.index("c_cn")]) for l in lines[head + 1:] if l.strip()])
     check(abs(row["bed"]["Z"] - cn.mean()) <= 1e-12, "bed Z %r = mean c_cn %r" % (row["bed"]["Z"], cn.mean()))
+    # the dict of arrays fluidise.snapshot.read_snapshot (and, inside YADE, gather) gives: its wall rows
+    # (id2 = -1) become wall contacts, the kept contacts keep their order, so the sums are the same
+    from fluidise import snapshot as fsnap
+    check(fa.analyse(fsnap.read_snapshot(small), layers=4, name=small) == cli["snapshots"][0],
+          "analyse(read_snapshot dict) equals the CLI's JSON row")
     # the compute objects give the row's numbers (the same C++ objects: exactly)
     net = fa.ContactNetwork(snap)
     layers = fa.Layers(4).compute(snap)

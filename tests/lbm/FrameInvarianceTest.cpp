@@ -46,7 +46,7 @@ TEST(FrameInvariance, MovingSphereEqualsMinusFixedSphereInStream) {
   RecordProperty("relative_difference", std::to_string(rel));
   EXPECT_GT(fixed[0], 0);
   EXPECT_LT(moving[0], 0);
-  EXPECT_LT(rel, 0.02);
+  EXPECT_LT(rel, 2e-3);  // the mapping error's scale: ~4x its volume error (4.5e-4), 3.6x the measured 5.6e-4
 }
 
 } // namespace

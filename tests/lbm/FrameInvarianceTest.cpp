@@ -4,8 +4,8 @@
 // transformation), on the force averaged over steps 50-300 after the impulsive start; the moving sphere
 // is re-mapped every step (it crosses 3 cells). Measured: 5.6e-4, of the order of the mapping's volume
 // error (up to 4.5e-4, varying with the sphere's offset as it crosses cells; SolidFractionTest).
-// The bound, 2 %, catches a sign or frame error (an O(1) difference) and is loose against that
-// measurement (~35x); a bound that tracks the mapping error would be ~2e-3.
+// The bound, 2e-3, is that error's scale (~4x the volume error, 3.6x the measured value); a sign or frame
+// error gives an O(1) difference.
 #include <gtest/gtest.h>
 
 #include <cstdio>

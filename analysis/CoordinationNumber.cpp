@@ -10,29 +10,42 @@
 
 namespace analysis {
 
-double massBasedSize(const snapshot::Particles& particles, double q) {
+std::vector<double> massBasedSizes(const snapshot::Particles& particles, const std::vector<double>& qs) {
     const std::size_t n = particles.size();
-    if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return particles.radius[a] < particles.radius[b]; });
+    std::vector<double> out(qs.size(), std::numeric_limits<double>::quiet_NaN());
+    if (n == 0) return out;
+    // (radius, mass) sorted by radius: one sort for every q, and a sequential scan
+    std::vector<std::pair<double, double>> grains(n);
     double total = 0.0;
-    for (std::size_t p = 0; p < n; ++p) total += particles.massOf(p);
-    double passing = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-        passing += particles.massOf(order[k]);
-        // all grains of this diameter are finer-or-equal: only test at the end of a run of equal sizes
-        if (k + 1 < n && particles.radius[order[k + 1]] == particles.radius[order[k]]) continue;
-        if (passing >= q * total * (1.0 - 1e-12)) return 2.0 * particles.radius[order[k]];
+    for (std::size_t p = 0; p < n; ++p) {
+        grains[p] = {particles.radius[p], particles.massOf(p)};
+        total += grains[p].second;
     }
-    return 2.0 * particles.radius[order[n - 1]];
+    std::sort(grains.begin(), grains.end(),
+              [](const std::pair<double, double>& a, const std::pair<double, double>& b) { return a.first < b.first; });
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+        double passing = 0.0;
+        out[i] = 2.0 * grains[n - 1].first;
+        for (std::size_t k = 0; k < n; ++k) {
+            passing += grains[k].second;
+            // all grains of this diameter are finer-or-equal: only test at the end of a run of equal sizes
+            if (k + 1 < n && grains[k + 1].first == grains[k].first) continue;
+            if (passing >= qs[i] * total * (1.0 - 1e-12)) {
+                out[i] = 2.0 * grains[k].first;
+                break;
+            }
+        }
+    }
+    return out;
 }
+
+double massBasedSize(const snapshot::Particles& particles, double q) { return massBasedSizes(particles, {q})[0]; }
 
 void CoordinationNumber::compute(const ContactNetwork& net, const LayerBinning& bins) {
     const auto& parts = net.snapshot().particles;
-    d50_ = massBasedSize(parts, 0.50);
-    d85_ = massBasedSize(parts, 0.85);
+    const std::vector<double> d = massBasedSizes(parts, {0.50, 0.85});
+    d50_ = d[0];
+    d85_ = d[1];
     const double nan = std::numeric_limits<double>::quiet_NaN();
     groups_.assign(bins.numLayers() + 1, Result{});
     std::vector<std::size_t> hist;

@@ -52,5 +52,7 @@ private:
 //! Mass-based size d_q of a sample: smallest diameter with mass fraction of grains of diameter <= d_q
 //! at least q (0 < q <= 1) [m].
 double massBasedSize(const snapshot::Particles& particles, double q);
+//! massBasedSize for each of \p qs, from one sort of the sample.
+std::vector<double> massBasedSizes(const snapshot::Particles& particles, const std::vector<double>& qs);
 
 } // namespace analysis

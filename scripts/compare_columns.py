@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Column runs side by side, stage by stage: the bed's and the bottom layer's sigma'/sigma'0, R, Ms, Z and
 the sliding fraction against i_o / Terzaghi's i_cr, e.g. the reference bed between frictional and
-frictionless walls (issue 12).
+frictionless walls.
 
 usage: /usr/bin/python3 scripts/compare_columns.py NAME=REPORT_DIR [NAME=REPORT_DIR ...] -o OUT.md [--figure OUT.png]
 

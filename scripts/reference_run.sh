@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The reference column (issue 12): the paper's 17,607 grains at the converged setting of the convergence
+# The reference column: the paper's 17,607 grains at the converged setting of the convergence
 # study (scripts/fluidisation_column.py --preset reference; its estimate is printed first). Resumable:
 # run it again after an interruption and it continues from the last completed stage, or from its dry
 # state if no stage was completed (--resume). Without a run in OUT it starts from the compact dry state
@@ -106,7 +106,7 @@ if [ "$partial" = 1 ]; then
   exit 0
 fi
 # YADE imports the package from build/python, a copy cmake makes of yade_engine/python: a stale copy
-# would run old code beside the new script (it once stopped a run at its first mid-stage checkpoint)
+# would run old code beside the new script
 if ! diff -rq -x __pycache__ -x "*.so" "$root/yade_engine/python/fluidise" "$root/build/python/fluidise" > /dev/null; then
   echo "[reference] build/python/fluidise differs from yade_engine/python/fluidise: run 'cmake $root/build'" \
        "(or scripts/setup.sh) first" >&2

@@ -49,8 +49,8 @@ RUNS = [
     ("E3MPa", "young", 3e6, {"young": 3e6}, None, []),
     ("depmu03", "deposition", "mu = 0.3", {"deposition_mu": 0.3}, None, []),
     ("E30MPa", "young", 3e7, {"young": 3e7}, None, []),
-    ("wallmu0", "wall friction", "mu_wall = 0", {"mu_wall": 0.0}, None, []),  # issue 12: sliding and the walls
-    # issue 12: the paper's (LIGGGHTS's) total-displacement shear spring in the wet stages, from the base's dry state
+    ("wallmu0", "wall friction", "mu_wall = 0", {"mu_wall": 0.0}, None, []),  # sliding and the walls
+    # the paper's (LIGGGHTS's) total-displacement shear spring in the wet stages, from the base's dry state
     ("sheartotal", "shear law", "total (LIGGGHTS)", {"shear_law": "total"}, "base", []),
     ("tall", "bed size", 7200, {"n_grains": 7200}, None, []),
     ("cells8", "cells_dmin", 8, {"cells_dmin": 8.0}, "base", []),

@@ -5,7 +5,7 @@
 usage: /usr/bin/python3 studies/convergence/plot_ergun_dense.py [CSV] [PNG]
 (defaults docs/convergence/ergun_dense.csv and docs/convergence/ergun_dense.png; the CSV's rows are
 studies/convergence/ergun_column.py runs: K_throughput_over_K_ergun uses the lattice's mass flux, K_over_K_ergun the
-fluid-weighted u_z of runs before session 9.) Writes the PNG through a temporary name."""
+fluid-weighted u_z, the only one of runs that recorded no throughput.) Writes the PNG through a temporary name."""
 import csv
 import os
 import sys
@@ -26,7 +26,7 @@ def main():
     cells = [float(r["cells_per_dmin"]) for r in rows]
     fig, ax = plt.subplots(figsize=(5.5, 4))
     ax.plot(cells, [float(r["K_throughput_over_K_ergun"]) for r in rows], "o-", label="the lattice's mass flux (throughput)")
-    ax.plot(cells, [float(r["K_over_K_ergun"]) for r in rows], "s--", color="0.5", label="fluid-weighted u_z (before session 9)")
+    ax.plot(cells, [float(r["K_over_K_ergun"]) for r in rows], "s--", color="0.5", label="fluid-weighted u_z")
     ax.axhline(1.0, color="k", lw=0.8)
     ax.axvline(5.0, color="r", ls=":", lw=0.8, label="the reference preset (5 cells per d_min)")
     ax.set_xlabel("lattice cells per smallest grain diameter")

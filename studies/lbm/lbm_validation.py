@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""Error against run time for the lbm solver (issue 3): plane Poiseuille (body-force driven, BGK and
+"""Error against run time for the lbm solver: plane Poiseuille (body-force driven, BGK and
 TRT) and the drag on a simple cubic array of spheres against Zick & Homsy (1982) at c = 0.125 (BGK and
 TRT with the default solid operator Eq. 28, TRT with Eq. 33), at several resolutions. Each case is one
 call of build/bin/lbm-validate; the script writes <results>/lbm_validation.csv, a PNG plot of

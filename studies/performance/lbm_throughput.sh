@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Lattice throughput (issue 10): runs an already built lbm-bench (builds nothing) as lbm/README.md quotes
+# Lattice throughput: runs an already built lbm-bench (builds nothing) as lbm/README.md quotes
 # it, 200^3 cells, 20 timed steps per case, and prints its summary line last:
 #   mlups_fluid_1t= mlups_fluid_2t= mlups_psm_2t= roofline_mlups_2t= bytes_per_cell= remap_static_ms=
 #   step_psm_ms= remap_moving_ms=

@@ -77,8 +77,8 @@ for k in [0] + pre:
 # fluid-weighted q undercounts it in the partly solid cells). At rest: no net flow (|q| below 2 % of the
 # discharge at 0.5 i_cr: the lattice's residual pressure waves). Below i_cr: Darcy's law q = K i, every
 # stage within 10 % of the least-squares line through the origin (measured 1.0 %). The magnitude: K /
-# K_Ergun (Ergun's viscous term, 150, at the bed's porosity and Sauter diameter; DESIGN.md's packed-bed
-# reference) measured 1.10 (1.32 x Kozeny-Carman). The lattice at 5 cells per d_min is too permeable: the
+# K_Ergun (Ergun's viscous term, 150, at the bed's porosity and Sauter diameter; docs/design.md, "Validation
+# references") measured 1.10 (1.32 x Kozeny-Carman). The lattice at 5 cells per d_min is too permeable: the
 # fixed dense bed of studies/convergence/ergun_column.py, measured the same way (throughput against the pressure
 # gradient), gives 2.19 / 1.89 / 1.28 / 1.05 x Ergun at 4.8 / 5.33 / 8 / 12 cells per d_min
 # (docs/convergence/ergun_dense.csv), falling with refinement. The check is K / K_Ergun in [0.8, 2.2]:

@@ -27,7 +27,7 @@ References and tolerances:
   transient state of the full run has its counterpart here; the excess pressure in the headroom of the
   full run's snapshots (0.3-0.6 Pa, where a steady flow has none) is up to 0.07 of the rho_f g h = 9 Pa
   over a layer. Tolerances: sigma'/sigma'0 and i_hyd within 0.03 (measured 0.019 and 0.022), the rest as above.
-  A carried run resumes from such a state at most once per session. (Saved in the middle of the ramp,
+  A carried run resumes from such a state at most once per carry. (Saved in the middle of the ramp,
   105 of its 205 steps, the grains' response to the rising load is held up by the spin-up as well:
   sigma'/sigma'0 0.026 off; hence no compact state there.)
 - a stage.json naming a missing state: exit 2, the file named, nothing run.

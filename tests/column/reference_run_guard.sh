@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # scripts/reference_run.sh refuses to start a run when build/python's copy of the package differs from
-# yade_engine/python (a stale copy once stopped the reference run 31 min into a stage): exit 2, a message
+# yade_engine/python (old code beside the new script): exit 2, a message
 # naming both, nothing of the run written; with the same package it goes on. Run on a scratch tree holding a copy of the script, so that no
 # real run can start; bad options are refused the same way.
 # usage: bash tests/column/reference_run_guard.sh SOURCE_DIR SCRATCH_DIR

@@ -9,8 +9,8 @@ Reference (the wall correction of this box): Hasimoto (1959) for a simple-cubic 
   W' / (1 - c) = 6 pi mu a U K,   1/K = 1 - 1.7601 c^(1/3) + c - 1.5593 c^2,
 with U the sphere velocity relative to the zero-volume-flux frame, U = U_p - (c U_p + q), q the mean
 superficial fluid velocity (the body force, unlike a mean pressure gradient, does not push on the
-sphere, hence the 1/(1 - c); DESIGN.md). At this c the series is exact to < 0.1 %; here K = 1.530.
-Tolerance 15 % (issue 5): d = 8 cells resolves the PSM drag to roughly 10 % (see the lbm Zick & Homsy
+sphere, hence the 1/(1 - c); docs/design.md, "Validation references"). At this c the series is exact to < 0.1 %; here K = 1.530.
+Tolerance 15 %: d = 8 cells resolves the PSM drag to roughly 10 % (see the lbm Zick & Homsy
 tests for the resolution dependence).
 """
 import math

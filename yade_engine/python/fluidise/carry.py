@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """A column run carried to another machine through the repository, without its bulk files.
 
-A long run (the reference column, ~10 h) outlives a working session, and only the repository does. What it
+A long run (the reference column, ~10 h) can outlast the machine it runs on, and only the repository goes along. What it
 needs to go on and to be reported at its end is small:
 - the compact state of its last completed stage (checkpoint/stage.json + stage_KK.npz: the grains and
   contacts; the column script's --resume re-makes the fluid from them);

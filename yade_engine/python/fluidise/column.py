@@ -3,7 +3,7 @@
 lattice, the cost estimate, and ``ColumnState``, the one object that holds a run (parameters, geometry,
 the settled bed, the stage rows, the snapshots) and reads and writes its checkpoint metadata.
 
-``scripts/fluidisation_column.py`` owns the YADE scene; it builds the state with
+The job (``fluidise.column_job``, run in a YADE scene by ``fluidise.column_scene``) builds the state with
 ``ColumnState.fresh(params, out)`` or ``ColumnState.resume(out)``.
 """
 import json
@@ -241,8 +241,8 @@ class StageRow:
     time: float              # simulated time at the stage end [s]
     stage_time: float        # simulated duration [s]
     lbm_steps: int
-    q: float                 # discharge velocity through the bed [m/s] (fluidise.bed.bed_discharge; before
-    #                          session 8 the mean over the whole lattice, now q_lattice)
+    q: float                 # discharge velocity through the bed [m/s] (fluidise.bed.bed_discharge; in
+    #                          checkpoints without q_lattice the mean over the whole lattice)
     v_mean: float            # mean grain speed [m/s]
     bed_top: float           # [m]
     steady: bool
@@ -259,7 +259,7 @@ class StageRow:
     cpu: float = 0.0         # process CPU time over the stage [s] (all threads)
     q_lattice: float = None  # the mean discharge over every slice of the lattice, free fluid included [m/s]
     q_throughput: float = None  # the lattice's mass flux through the bed's slices over rho_f A [m/s]: the
-    #                             discharge of Darcy's law (q, fluid-weighted, undercounts it; runs before session 9: None)
+    #                             discharge of Darcy's law (q, fluid-weighted, undercounts it; checkpoints that predate it: None)
 
 
 STAGE_KEYS = [f.name for f in fields(StageRow)]

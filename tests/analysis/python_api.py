@@ -12,7 +12,10 @@
   representation, which Python's float() reads back bit for bit;
 - the report's analyse_series writes series.json and layers.csv byte for byte as the CLI does;
 - bad arrays raise ValueError naming the argument (shape, NaN, negative radius, ids out of range);
-- the worked example of analysis/README.md runs on that packing and draws its plot.
+- the worked example of analysis/README.md runs on that packing and draws its plot;
+- two snapshots of a real YADE column (the frictionless test column at rest and at its second stage, with
+  /fluid, written by the column's own writer before the reader's fast path: tests/data/snapshot/column_*)
+  give the CLI's document (with B_R, i_hyd and the onset) and the report's files, exactly.
 usage: python_api.py LIGGGHTS_DIR FLUIDISE_EXE DATA_DIR README
 """
 import json
@@ -235,12 +238,34 @@ def readme_example(tmp):
     check(out.getvalue().startswith("bed: Z = "), "the example prints the bed: %r" % out.getvalue())
 
 
+def yade_column(tmp):
+    files = [os.path.join(DATA, "column_00_hydrostatic.h5"), os.path.join(DATA, "column_02_stage2.h5")]
+    cli = json.loads(run_cli("analyse", *files, "--reference", files[0], "--layers", "3", "--exclude-bottom",
+                             "0.001", "--critical", cwd=tmp))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", fa.AnalysisWarning)
+        api = fa.analyse_series(files, reference=files[0], layers=3, exclude_bottom=0.001, critical=True)
+    check(api == cli, "column: analyse_series equals the CLI's document")
+    stage = api["snapshots"][1]
+    check(all(l["i_hyd"] is not None and l["B_R"] is not None for l in stage["layers"]),
+          "column: the stage has i_hyd (from /fluid) and B_R (against the rest state)")
+    out = os.path.join(tmp, "column_report")
+    column_report.analyse_series(None, files, dict(layers=3, boundary=0.001), out)
+    base = ["analyse", *files, "--reference", files[0], "--layers", "3", "--exclude-bottom", "0.001"]
+    run_cli(*base, "--critical", "-o", "col_series.json", cwd=tmp)
+    run_cli(*base, "--format", "csv", "-o", "col_layers.csv", cwd=tmp)
+    for mine, theirs in (("series.json", "col_series.json"), ("layers.csv", "col_layers.csv")):
+        with open(os.path.join(out, mine), "rb") as f, open(os.path.join(tmp, theirs), "rb") as g:
+            check(f.read() == g.read(), "column report %s is byte for byte the CLI's" % mine)
+
+
 def main():
     hand_network()
     bad_arrays()
     with tempfile.TemporaryDirectory() as tmp:
         liggghts_packing(tmp)
         readme_example(tmp)
+        yade_column(tmp)
     if failures:
         print("%d failure(s)" % len(failures))
         return 1

@@ -212,8 +212,13 @@ def _stage_list(text):
 
 def parser():
     """The column's command line (``--help`` prints the description above and every option)."""
+    params = "\n".join("  %s = %r" % (k, v) for k, v in P.items() if k != "psd_mm")
+    presets = "\n".join("  %s: %s" % (name, ", ".join("%s=%r" % kv for kv in pr.items()) or "the defaults")
+                         for name, pr in PRESETS.items())
     ap = _Parser(prog="fluidisation_column.py", usage=USAGE, description=__doc__, allow_abbrev=False,
-                 formatter_class=argparse.RawDescriptionHelpFormatter)
+                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                 epilog="parameters (--set KEY=VALUE, SI units; their meaning in fluidise/column_job.py, P;\n"
+                        "psd_mm, the sieve curve, through --psd FILE):\n" + params + "\npresets:\n" + presets)
     ap.add_argument("--preset", default="demo", choices=list(PRESETS),
                     help="the parameter preset on top of the parameter block (default demo)")
     ap.add_argument("--out", metavar="DIR", help="output directory (default results/column-PRESET)")

@@ -2,13 +2,9 @@
 #include "snapshot/Hdf5.hpp"
 
 #include <sys/mman.h>
-#include <unistd.h>
 
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
+#include <cstdint>
 #include <limits>
-#include <thread>
 
 #include "snapshot/SnapshotIO.hpp"
 
@@ -140,7 +136,8 @@ void check(herr_t status, const std::string& file, const std::string& obj, const
 
 //! A vector of \p n value-initialised elements whose pages are first touched after asking the kernel
 //! for transparent huge pages (madvise; a hint, ignored where unsupported): a 100 MB array then costs
-//! ~50 page faults instead of ~25,000, which is most of the time of reading it from the page cache.
+//! ~50 page faults instead of ~25,000. Measured on the 452 MB bench snapshot: 0.36 s to read with the
+//! hint, 1.4-1.9 s without (the page faults, not the copy, were the cost of the read).
 template <class T>
 std::vector<T> freshVector(std::size_t n) {
     std::vector<T> v;
@@ -153,49 +150,10 @@ std::vector<T> freshVector(std::size_t n) {
     return v;
 }
 
-//! pread(2) of exactly \p bytes at \p offset into \p dst, retrying short reads; false on an error or
-//! end of file.
-bool preadAll(int fd, char* dst, std::size_t bytes, off_t offset) {
-    while (bytes > 0) {
-        const ssize_t got = ::pread(fd, dst, bytes, offset);
-        if (got < 0 && errno == EINTR) continue;
-        if (got <= 0) return false;
-        dst += got;
-        bytes -= static_cast<std::size_t>(got);
-        offset += got;
-    }
-    return true;
-}
-
-//! preadAll split into two halves read concurrently when \p bytes is large (the copy out of the page
-//! cache is the cost of a contiguous read: two cores copy twice as fast).
-bool preadParallel(int fd, char* dst, std::size_t bytes, off_t offset) {
-    constexpr std::size_t kSplitAbove = std::size_t{8} << 20;
-    if (bytes < kSplitAbove || std::thread::hardware_concurrency() < 2) return preadAll(fd, dst, bytes, offset);
-    const std::size_t half = (bytes / 2) & ~std::size_t{4095};
-    bool second = false;
-    std::thread t([&] { second = preadAll(fd, dst + half, bytes - half, offset + static_cast<off_t>(half)); });
-    const bool first = preadAll(fd, dst, half, offset);
-    t.join();
-    return first && second;
-}
-
-//! Reads all of dataset \p d as \p memType into \p dst (\p bytes, its full size): with pread when the
-//! dataset is contiguous, unfiltered, in the file itself and stored exactly as \p memType, else H5Dread.
-void readAll(const Reader& r, hid_t d, hid_t memType, void* dst, std::size_t bytes, const std::string& obj) {
-    if (r.fd >= 0 && bytes > 0) {
-        Handle dcpl(H5Dget_create_plist(d), H5Pclose);
-        Handle t(H5Dget_type(d), H5Tclose);
-        const bool plain = dcpl.valid() && t.valid() && H5Pget_layout(dcpl.get()) == H5D_CONTIGUOUS &&
-                           H5Pget_nfilters(dcpl.get()) == 0 && H5Pget_external_count(dcpl.get()) == 0 &&
-                           H5Tequal(t.get(), memType) > 0 && H5Dget_storage_size(d) == bytes;
-        const haddr_t offset = plain ? H5Dget_offset(d) : HADDR_UNDEF;
-        if (offset != HADDR_UNDEF && offset <= static_cast<haddr_t>(std::numeric_limits<off_t>::max() - bytes)) {
-            if (!preadParallel(r.fd, static_cast<char*>(dst), bytes, static_cast<off_t>(offset)))
-                fail(r.file, obj, "cannot read data (truncated or corrupted file?)");
-            return;
-        }
-    }
+//! Reads all of dataset \p d as \p memType into \p dst. For the writer's layout (contiguous, native
+//! types) HDF5 copies straight from the file into \p dst; measured on the 452 MB bench snapshot, a
+//! pread(2) of the raw data by its offset, on one or two threads, was no faster.
+void readAll(const Reader& r, hid_t d, hid_t memType, void* dst, const std::string& obj) {
     check(H5Dread(d, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, dst), r.file, obj, "cannot read data (corrupted file?)");
 }
 
@@ -242,7 +200,7 @@ bool Reader::hasAttr(const char* name) const { return H5Aexists(loc, name) > 0; 
 std::vector<double> Reader::doubles(const char* name, int cols, std::size_t& rows) const {
     Handle d = openArray(*this, name, H5T_FLOAT, cols, rows);
     std::vector<double> out = freshVector<double>(rows * static_cast<std::size_t>(cols == 0 ? 1 : cols));
-    if (!out.empty()) readAll(*this, d.get(), H5T_NATIVE_DOUBLE, out.data(), out.size() * sizeof(double), object(name));
+    if (!out.empty()) readAll(*this, d.get(), H5T_NATIVE_DOUBLE, out.data(), object(name));
     return out;
 }
 
@@ -250,7 +208,7 @@ std::vector<Vec3> Reader::vec3s(const char* name, std::size_t& rows) const {
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 row is three contiguous doubles");
     Handle d = openArray(*this, name, H5T_FLOAT, 3, rows);
     std::vector<Vec3> out = freshVector<Vec3>(rows);
-    if (!out.empty()) readAll(*this, d.get(), H5T_NATIVE_DOUBLE, out.data(), out.size() * sizeof(Vec3), object(name));
+    if (!out.empty()) readAll(*this, d.get(), H5T_NATIVE_DOUBLE, out.data(), object(name));
     return out;
 }
 
@@ -259,7 +217,7 @@ std::vector<std::int64_t> Reader::int64s(const char* name) const {
     Handle d = openArray(*this, name, H5T_INTEGER, 0, rows);
     std::vector<std::int64_t> out = freshVector<std::int64_t>(rows);
     if (!out.empty())
-        readAll(*this, d.get(), H5T_NATIVE_INT64, out.data(), out.size() * sizeof(std::int64_t), object(name));
+        readAll(*this, d.get(), H5T_NATIVE_INT64, out.data(), object(name));
     return out;
 }
 

@@ -57,11 +57,6 @@ struct Reader {
     std::string file; //!< path shown in messages
     hid_t loc;        //!< open file or group
     std::string path; //!< HDF5 path of loc ("/", "/particles", ...)
-    //! The same file opened read-only with open(2), or -1. With it, a dataset stored contiguously,
-    //! unfiltered, in this file and with the memory type's exact layout (the writer's own layout) is
-    //! read with pread(2) from its offset, on two threads for large datasets, instead of through
-    //! H5Dread; every other layout (chunked, compressed, another byte order or width) goes through H5Dread.
-    int fd = -1;
 
     std::string object(const char* name) const; //!< full HDF5 path of a child
     std::string attrObject(const char* name) const; //!< "attribute NAME of PATH"

@@ -136,7 +136,7 @@ void readContacts(const h5::Reader& r, Contacts& c) {
 FluidField readField(const h5::Reader& fluid) {
     Handle g(H5Gopen2(fluid.loc, sc::kField, H5P_DEFAULT), H5Gclose);
     if (!g.valid()) fail(fluid.file, sc::kFieldPath, "cannot open as a group");
-    const h5::Reader r{fluid.file, g.get(), sc::kFieldPath, fluid.fd};
+    const h5::Reader r{fluid.file, g.get(), sc::kFieldPath};
     FluidField f;
     f.origin = attr3(r, sc::kAttrOrigin);
     f.spacing = r.doubleAttr(sc::kAttrSpacing, 1)[0];
@@ -280,30 +280,22 @@ Snapshot readSnapshot(const std::string& path) {
     Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
     if (!f.valid()) fail(path, "/", "HDF5 cannot open the file (truncated or corrupted?)");
 
-    // the same file for pread(2) of the plain datasets (h5::Reader::fd); -1 leaves every read to HDF5
-    struct Fd {
-        int fd;
-        ~Fd() {
-            if (fd >= 0) ::close(fd);
-        }
-    } raw{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-
     Snapshot s;
-    readRoot(h5::Reader{path, f.get(), "/", raw.fd}, s);
+    readRoot(h5::Reader{path, f.get(), "/"}, s);
     {
         Handle g = openGroup(path, f.get(), sc::kDomain, true);
-        readDomain(h5::Reader{path, g.get(), sc::kDomain, raw.fd}, s.domain);
+        readDomain(h5::Reader{path, g.get(), sc::kDomain}, s.domain);
     }
     {
         Handle g = openGroup(path, f.get(), sc::kParticles, true);
-        readParticles(h5::Reader{path, g.get(), sc::kParticles, raw.fd}, s.particles);
+        readParticles(h5::Reader{path, g.get(), sc::kParticles}, s.particles);
     }
     {
         Handle g = openGroup(path, f.get(), sc::kContacts, true);
-        readContacts(h5::Reader{path, g.get(), sc::kContacts, raw.fd}, s.contacts);
+        readContacts(h5::Reader{path, g.get(), sc::kContacts}, s.contacts);
     }
     if (Handle g = openGroup(path, f.get(), sc::kFluid, false); g.valid())
-        s.fluid = readFluid(h5::Reader{path, g.get(), sc::kFluid, raw.fd});
+        s.fluid = readFluid(h5::Reader{path, g.get(), sc::kFluid});
     validate(s, path);
     return s;
 }

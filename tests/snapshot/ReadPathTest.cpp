@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The reader's two paths give the same snapshot: the direct pread of contiguous, unfiltered datasets in
-// the writer's layout (split over two threads above 8 MB) and HDF5's H5Dread for every other layout a
-// file may have (chunked and deflate-compressed as h5py or h5repack write them, big-endian, float32),
-// also behind a user block (the raw data's file offset then includes it). And a file the writer made
-// before the direct path existed (tests/data/snapshot/hand_network_v1.h5) still reads, with its values.
+// The reader gives the snapshot that was written, whatever the layout of the file: the writer's own
+// (contiguous native datasets, read into huge-page buffers; a large one of 9.6 MB), and the layouts other
+// writers choose (chunked and deflate-compressed as h5py or h5repack write them, big-endian, float32,
+// a user block before the HDF5 data). And a file the writer made before the reader was reworked
+// (tests/data/snapshot/hand_network_v1.h5) still reads, with its values.
 // Reference: the snapshot as written; doubles copied without arithmetic, so equality is exact (float32
 // storage: equal to the float-rounded values).
 #include <gtest/gtest.h>
@@ -129,12 +129,12 @@ void expectSame(const Snapshot& a, const Snapshot& b) {
     EXPECT_EQ(a.domain.boxMax, b.domain.boxMax);
 }
 
-// 400,000 grains: positions are 9.6 MB, above the 8 MB at which the direct read splits over two threads.
+// 400,000 grains: positions are 9.6 MB, several huge pages.
 constexpr std::size_t kLarge = 400000;
 
 } // namespace
 
-TEST_F(ReadPath, DirectReadEqualsWrittenSnapshot) {
+TEST_F(ReadPath, LargeSnapshotReadsAsWritten) {
     const Snapshot s = testutil::makeSnapshot(kLarge);
     writeSnapshot(file("a.h5"), s);
     expectSame(readSnapshot(file("a.h5")), s);

@@ -3,7 +3,7 @@
 
 usage: /usr/bin/python3 studies/drag/wall_share.py OUT_DIR RUN_DIR [RUN_DIR ...]
        (RUN_DIR: a fluidisation column's output, e.g. scripts/fluidisation_column.py --preset test
-       --set mu_wall=0.0 --out RUN_DIR; needs Debian's python3-h5py)
+       --set mu_wall=0.0 --out RUN_DIR; PYTHONPATH: the fluidise package, e.g. build/python)
 
 Per stage, from the stage's snapshot (SI units throughout):
 - the pressure drop across the bed, dp = p(floor) - p(a grain diameter above the bed top) from the lattice's
@@ -27,32 +27,29 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
-G = 9.81
+import fluidise.analysis as fa
+
 NORMAL_Z = math.cos(math.radians(30))
 
 
-def stage_balance(run, snap, summary):
+def stage_balance(run, snap, params):
+    """The balance of one stage's snapshot; params: the run's parameters (rho_s, rho_f [kg/m^3], g [m/s^2])."""
     path = snap["file"] if os.path.isabs(snap["file"]) else os.path.join(run, snap["file"])
     if not os.path.exists(path):  # a run directory that was moved: its snapshots/ keep the names
         path = os.path.join(run, "snapshots", os.path.basename(snap["file"]))
-    with h5py.File(path, "r") as f:
-        dom = f["domain"]
-        lo, hi = dom.attrs["box_min"], dom.attrs["box_max"]
-        area = (hi[0] - lo[0]) * (hi[1] - lo[1])
-        rho_f = f["fluid"].attrs["rho_f"]
-        pos, rad, mass = f["particles/position"][:], f["particles/radius"][:], f["particles/mass"][:]
-        id2 = f["contacts/id2"][:]
-        force = f["contacts/force_normal"][:] + f["contacts/force_tangential"][:]
-        normal = f["contacts/normal"][:]
-        z, p = f["fluid/profile_z"][:], f["fluid/pressure"][:]
-    rho_s = summary["params"]["density"] if "params" in summary and "density" in summary["params"] else None
+    f = fa.read(path)
+    lo, hi = np.asarray(f.domain.box_min), np.asarray(f.domain.box_max)
+    area = (hi[0] - lo[0]) * (hi[1] - lo[1])
+    rho_f, rho_s, g = params["rho_f"], params["rho_s"], params["g"]
+    pos, rad = np.asarray(f.position), np.asarray(f.radius)
+    id2 = np.asarray(f.id2)
+    force = np.asarray(f.force_normal) + np.asarray(f.force_tangential)
+    normal = np.asarray(f.normal)
+    z, p = np.asarray(f.fluid_z), np.asarray(f.fluid_pressure)
     vol = 4.0 / 3.0 * math.pi * rad ** 3
-    if rho_s is None:
-        rho_s = float(np.sum(mass) / np.sum(vol))
-    buoyant = float(np.sum(vol) * (rho_s - rho_f) * G)
+    buoyant = float(np.sum(vol) * (rho_s - rho_f) * g)
     wall = id2 < 0
     floor = wall & (np.abs(normal[:, 2]) >= NORMAL_Z)
     side = wall & ~floor
@@ -62,7 +59,7 @@ def stage_balance(run, snap, summary):
     dp = float(np.interp(lo[2], z, p) - np.interp(top + 2 * float(np.max(rad)), z, p))
     f_fluid = buoyant - f_floor - f_side
     return dict(area=area, buoyant=buoyant, f_floor=f_floor, f_side=f_side, dp_area=dp * area, f_fluid=f_fluid,
-                i_total=dp / (rho_f * G * (top - lo[2])))
+                i_total=dp / (rho_f * g * (top - lo[2])))
 
 
 def run_rows(run):
@@ -73,6 +70,9 @@ def run_rows(run):
         series = json.load(f)
     with open(os.path.join(report, "summary.json")) as f:
         summary = json.load(f)
+    meta = os.path.join(run, "checkpoint", "meta.json")
+    with open(meta if os.path.exists(meta) else os.path.join(report, "meta.json")) as f:
+        params = json.load(f)["params"]
     with open(os.path.join(run, "stages.csv")) as f:
         stages = list(csv.DictReader(f))
     flow = summary.get("flow") or {}
@@ -83,7 +83,7 @@ def run_rows(run):
     for k, snap in enumerate(series["snapshots"]):
         if k == 0:
             continue  # the hydrostatic state: no pressure drop to share
-        b = stage_balance(run, snap, summary)
+        b = stage_balance(run, snap, params)
         st = stages[k] if k < len(stages) else {}
         i_o = float(st.get("i_o_target", "nan"))
         rows.append(dict(run=os.path.basename(os.path.normpath(run)), stage=st.get("stage", str(k)), i_o=i_o,

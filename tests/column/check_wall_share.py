@@ -11,8 +11,8 @@ bed is shared between the grains (the seepage force F_f) and the walls' shear on
 grains at rest). References:
 - the walls' share 1 - F_f / (dp A) against Mehta & Hawley's (1969) wall term (M - 1) / M, the walls'
   share of the wetted surface, M = 1 + 4 d32 / (6 W (1 - n)) the column's wall factor (summary.json,
-  flow.wall_factor; 0.158 for this column). Measured 0.161-0.165 at 5 d_max wide and 0.104-0.107 against
-  0.105 at 8 d_max (docs/drag/wall_share.md). Band: 25 % of the reference. The wetted-surface estimate
+  flow.wall_factor; 0.158 for this column). Measured 0.161-0.165 at 5 d_max wide and 0.096-0.101 against
+  0.102 at 8 d_max (docs/drag/wall_share.md). Band: 25 % of the reference. The wetted-surface estimate
   leaves out that a flat wall loosens the packing within half a grain of it (more flow, more shear there),
   and the three stages scatter by 3 %; the uncorrected lattice's 0.06 (its bed 2 x too permeable, the
   walls exact) is 63 % below it and fails.

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "snapshot/HugePages.hpp"
+
 namespace analysis {
 
 snapshot::Vec3 minimumImage(const snapshot::Vec3& a, const snapshot::Vec3& b, const snapshot::Domain& domain) {
@@ -49,11 +51,12 @@ ContactNetwork::ContactNetwork(const snapshot::Snapshot& snap) : snap_(&snap) {
 
     // keep particle-particle contacts with a compressive normal force
     const std::size_t m = cts.size();
-    i_.reserve(m);
-    j_.reserve(m);
-    source_.reserve(m);
-    fn_.reserve(m);
-    ft_.reserve(m);
+    snapshot::reserveHuge(i_, m); // fresh arrays of 4-24 MB per million contacts: huge pages
+    snapshot::reserveHuge(j_, m);
+    snapshot::reserveHuge(source_, m);
+    snapshot::reserveHuge(fn_, m);
+    snapshot::reserveHuge(ft_, m);
+    snapshot::reserveHuge(offsets_, n + 1);
     offsets_.assign(n + 1, 0);
     for (std::size_t c = 0; c < m; ++c) {
         if (cts.id2[c] == snapshot::Contacts::kWallId) {
@@ -77,8 +80,11 @@ ContactNetwork::ContactNetwork(const snapshot::Snapshot& snap) : snap_(&snap) {
         ++offsets_[b + 1];
     }
     for (std::size_t p = 0; p < n; ++p) offsets_[p + 1] += offsets_[p];
+    snapshot::reserveHuge(incident_, offsets_[n]);
     incident_.resize(offsets_[n]);
-    std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    std::vector<std::uint32_t> fill;
+    snapshot::reserveHuge(fill, n);
+    fill.assign(offsets_.begin(), offsets_.end() - 1);
     for (std::size_t k = 0; k < i_.size(); ++k) {
         incident_[fill[i_[k]]++] = static_cast<std::uint32_t>(k);
         incident_[fill[j_[k]]++] = static_cast<std::uint32_t>(k);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "snapshot/BedTop.hpp"
+#include "snapshot/HugePages.hpp"
 
 namespace analysis {
 
@@ -45,6 +46,7 @@ void LayerBinning::compute(const snapshot::Snapshot& snap, const LayerBounds& bo
     const int n = bounds.n;
     const std::size_t np = snap.particles.size();
     const auto& pos = snap.particles.position;
+    snapshot::reserveHuge(layerOf_, np);
     layerOf_.assign(np, 0);
     offsets_.assign(n + 1, 0);
     for (std::size_t p = 0; p < np; ++p) {
@@ -59,6 +61,7 @@ void LayerBinning::compute(const snapshot::Snapshot& snap, const LayerBounds& bo
         ++offsets_[layer];
     }
     for (int l = 0; l < n; ++l) offsets_[l + 1] += offsets_[l];
+    snapshot::reserveHuge(members_, offsets_[n]);
     members_.resize(offsets_[n]);
     std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (std::size_t p = 0; p < np; ++p)

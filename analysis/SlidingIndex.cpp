@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "Groups.hpp"
+#include "snapshot/HugePages.hpp"
 
 namespace analysis {
 
@@ -18,6 +19,7 @@ SlidingIndex::SlidingIndex(const Params& params) : params_(params) {
 void SlidingIndex::compute(const ContactNetwork& net, const LayerBinning& bins) {
     const auto& mu = net.snapshot().contacts.friction;
     const std::size_t m = net.numContacts();
+    snapshot::reserveHuge(si_, m);
     si_.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
         const double limit = mu[net.source(k)] * net.normalForce(k);

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "snapshot/Hdf5.hpp"
 
-#include <sys/mman.h>
-
 #include <cstdint>
 #include <limits>
+
+#include "snapshot/HugePages.hpp"
 
 #include "snapshot/SnapshotIO.hpp"
 
@@ -134,18 +134,12 @@ void check(herr_t status, const std::string& file, const std::string& obj, const
     if (status < 0) fail(file, obj, what);
 }
 
-//! A vector of \p n value-initialised elements whose pages are first touched after asking the kernel
-//! for transparent huge pages (madvise; a hint, ignored where unsupported): a 100 MB array then costs
-//! ~50 page faults instead of ~25,000. Measured on the 452 MB bench snapshot: 0.36 s to read with the
-//! hint, 1.4-1.9 s without (the page faults, not the copy, were the cost of the read).
+//! A vector of \p n value-initialised elements on huge pages (HugePages.hpp): a 100 MB array then
+//! costs ~50 page faults instead of ~25,000.
 template <class T>
 std::vector<T> freshVector(std::size_t n) {
     std::vector<T> v;
-    v.reserve(n);
-    constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = (begin + n * sizeof(T)) & ~(kHuge - 1);
-    if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    reserveHuge(v, n);
     v.resize(n);
     return v;
 }

@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "snapshot/HugePages.hpp"
 #include "snapshot/SnapshotIO.hpp"
 #include "snapshot/SnapshotSchema.hpp"
 
@@ -167,7 +168,9 @@ std::size_t firstRepeatedPair(const std::vector<std::uint32_t>& lo, const std::v
     for (std::size_t k = 0; k < m; ++k)
         if (lo[k] != IdIndex::kNone) ++offsets[lo[k] + 1];
     for (std::size_t p = 0; p < particles; ++p) offsets[p + 1] += offsets[p];
-    std::vector<std::uint32_t> rows(offsets[particles]);
+    std::vector<std::uint32_t> rows;
+    reserveHuge(rows, offsets[particles]);
+    rows.resize(offsets[particles]);
     {
         std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
         for (std::size_t k = 0; k < m; ++k)
@@ -211,7 +214,11 @@ void validateContacts(const Contacts& c, const IdIndex& index, std::size_t parti
     // Row checks in row order up to the first bad row; the rows before it are indexed for the
     // duplicate search, whose first hit is reported when it comes before that row (the order a
     // row-by-row scan would find them in).
-    std::vector<std::uint32_t> lo(m, IdIndex::kNone), hi(m, IdIndex::kNone);
+    std::vector<std::uint32_t> lo, hi;
+    reserveHuge(lo, m);
+    reserveHuge(hi, m);
+    lo.assign(m, IdIndex::kNone);
+    hi.assign(m, IdIndex::kNone);
     std::map<std::tuple<std::int64_t, double, double, double>, std::size_t> walls;
     std::size_t wallRepeat = m, wallFirst = 0;
     std::size_t k = 0;

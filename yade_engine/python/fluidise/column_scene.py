@@ -76,9 +76,9 @@ class ColumnScene:
         p, L = st.params, st.geometry.L
         self.O.reset()
         grains = self.O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
-                                             frictionAngle=math.atan(p["deposition_mu"]), label="grains"))
+                                                  frictionAngle=math.atan(p["deposition_mu"]), label="grains"))
         walls = self.O.materials.append(FrictMat(young=p["young"], poisson=p["poisson"], density=p["rho_s"],
-                                            frictionAngle=math.atan(p["deposition_mu"]), label="walls"))
+                                                 frictionAngle=math.atan(p["deposition_mu"]), label="walls"))
         if make_grains is not None:
             ids = make_grains(grains)
         else:
@@ -175,10 +175,10 @@ class ColumnScene:
                   file=sys.stderr, flush=True)
             engine = self.mpi.MpiPsmEngine
         eng = engine(self.O, domain=((0, 0, g.z_lo), (g.L, g.L, g.z_hi)),
-                           fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=g.dx,
-                           bc=dict(x="walls", y="walls", z="periodic"), tau=p["tau"], collision=p["collision"],
-                           solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
-                           sub_samples=p["sub_samples"], average_forces=p.get("average_forces"), **drag_mapping(p))
+                     fluid=dict(rho=p["rho_f"], nu=p["nu_f"]), resolution=g.dx,
+                     bc=dict(x="walls", y="walls", z="periodic"), tau=p["tau"], collision=p["collision"],
+                     solid_operator=p["solid_operator"], bodies=st.ids, gravity=(0, 0, -p["g"]),
+                     sub_samples=p["sub_samples"], average_forces=p.get("average_forces"), **drag_mapping(p))
         eng.attach(dt_dem=min(dt_dem, eng.dt_lbm))
         if p.get("shear_law") == "total":
             fy.TotalShearSpring(self.O).attach()
@@ -566,9 +566,9 @@ class ColumnScene:
                 print("[column] stage %d: bodies and %d contacts re-made in id order (%.1f s)" % (k, n_re, time.time() - t_re),
                       file=sys.stderr, flush=True)
             st.rows.append(self.coupled_stage(st, eng, "stage%d" % k, st.i_o(k), prog, head_height=st.rows[0].bed_top,
-                                         G_prev=st.rows[-1].gradient, resumed=resumed,
-                                         # --mpi: a checkpoint merges the scene on rank 0, which only a stage's end does
-                                         save=save_in_stage if self.mpi is None else None, every=a["checkpoint_every"]))
+                                              G_prev=st.rows[-1].gradient, resumed=resumed,
+                                              # --mpi: a checkpoint merges the scene on rank 0, which only a stage's end does
+                                              save=save_in_stage if self.mpi is None else None, every=a["checkpoint_every"]))
             st.snapshots.append(self.snapshot(st, eng, k, "stage%d" % k))
             st.completed, st.in_stage = k, None
             self.checkpoint(st, eng)
@@ -582,6 +582,6 @@ class ColumnScene:
             column_report.write(st.out, analyse(st), st.to_json(), PAPER_VALUES, cli=fluidise_cli())
         else:  # VTK (the report's ParaView files) crashes inside an MPI rank: a child process outside MPI writes it
             self.mpi.call_outside("fluidise.column_report", "write", st.out, analyse(st), st.to_json(), PAPER_VALUES,
-                              cli=fluidise_cli())
+                                  cli=fluidise_cli())
         print("[column] done: %s (summary.txt, figures/)" % st.out, file=sys.stderr)
         return 0

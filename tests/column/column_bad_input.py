@@ -36,6 +36,16 @@ for k, (args, needle) in enumerate(cases):
     if not ok or written:
         failures.append(" ".join(args))
         print(err[-2000:])
+# --help: the options and the parameters with their defaults, exit 0, nothing written.
+r = subprocess.run([yade, "-n", "-x", os.path.abspath(script), "--help"], capture_output=True, text=True, timeout=300,
+                   cwd=scratch)
+err = r.stdout + r.stderr
+ok = r.returncode == 0 and all(s in err for s in ("--preset", "--checkpoint-every", "parameters (--set", "young = ")) \
+    and not os.path.exists(os.path.join(scratch, "results"))
+print("%s  --help -> exit %d" % ("ok  " if ok else "FAIL", r.returncode))
+if not ok:
+    failures.append("--help")
+    print(err[-2000:])
 # The long presets print their size and estimate and wait for --yes: exit 3, nothing written.
 for preset, needle in (("paper", "preset paper: 17607 grains"), ("reference", "preset reference: 17607 grains")):
     out = os.path.join(scratch, preset)

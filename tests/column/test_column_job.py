@@ -93,6 +93,43 @@ with open(psd, "w") as f:
 p = job.build_params(job.parse_args(["--psd", psd]))
 check(np.allclose(p["psd_mm"], [(0.2, 0), (0.3, 40), (0.5, 100)], rtol=1e-12), "--psd: the sieve curve in mm")
 
+# ---- --packing: the grains of a snapshot ---------------------------------------------------------
+
+
+def packing(path, box_min, box_max, pos, radius):
+    """A schema-v1 snapshot of spheres without contacts."""
+    from fluidise import _fluidise
+    n, e3 = len(radius), np.zeros((0, 3))
+    _fluidise.write_snapshot(path, dict(
+        time=0.0, step=0, gravity=(0.0, 0.0, -9.81), box_min=box_min, box_max=box_max, periodic=(0, 0, 0),
+        id=np.arange(n, dtype=np.int64), position=np.asarray(pos, float), radius=np.asarray(radius, float),
+        velocity=np.zeros((n, 3)), angular_velocity=np.zeros((n, 3)), mass=np.ones(n), id1=np.zeros(0, dtype=np.int64),
+        id2=np.zeros(0, dtype=np.int64), point=e3, normal=e3, force_normal=e3, force_tangential=e3,
+        friction=np.zeros(0)), "synthetic", None, False)
+
+
+# Two grains, d 0.2 and 0.4 mm, in a 2 mm square box: the mass-based curve from 0.2 mm (0 %) to 0.4 mm
+# (100 %), the small grain's 1/9 of the mass in between (exact to 1e-12), the box 5 d_max wide, the
+# positions relative to the box's lower corner.
+pk = os.path.join(tmp, "packing.h5")
+packing(pk, (1e-3, 2e-3, 0.0), (3e-3, 4e-3, 2e-3), [[1.5e-3, 2.5e-3, 0.5e-3], [2.5e-3, 3.5e-3, 1e-3]], [1e-4, 2e-4])
+p = dict(job.P)
+job.packing_params(p, pk)
+curve = p["psd_mm"]
+check(abs(curve[0][0] - 0.2) < 1e-12 and curve[0][1] == 0 and abs(curve[-1][0] - 0.4) < 1e-12 and curve[-1][1] == 100
+      and all(abs(q - 100 / 9) < 1e-12 for _, q in curve[1:-1]), "--packing: the mass-based sieve curve")
+check(p["n_grains"] == 2 and abs(p["lateral_dmax"] - 5.0) < 1e-12
+      and np.allclose(p["packing"]["position"], [[0.5e-3, 0.5e-3, 0.5e-3], [1.5e-3, 1.5e-3, 1e-3]], rtol=0, atol=1e-18),
+      "--packing: the grains, the box in d_max, positions from the box's corner")
+packing(pk, (0, 0, 0), (2e-3, 2e-3, 2e-3), [[1e-3, 1e-3, 1e-3]], [1e-4])
+p = dict(job.P)
+job.packing_params(p, pk)
+check(len(p["psd_mm"]) == 2 and abs(p["psd_mm"][0][0] - 0.2) < 1e-12 and p["psd_mm"][0][1] == 0
+      and p["psd_mm"][-1][1] == 100, "--packing of equal grains: a two-point curve at their size")
+packing(pk, (0, 0, 0), (2e-3, 3e-3, 2e-3), [[1e-3, 1e-3, 1e-3]], [1e-4])
+refused(lambda: job.packing_params(dict(job.P), pk), "square", "--packing of a box that is not square")
+refused(lambda: job.packing_params(dict(job.P), os.path.join(tmp, "missing.h5")), "missing.h5", "--packing of no file")
+
 # ---- the stage ramp, sampling, the dry stages' gravity, the drag mapping ------------------------
 # A half cosine from g0 to g1: g0 at 0, the mean at 1/2, g1 at 1 and after it (exact to 1e-12).
 check(job.ramped(2.0, 6.0, 0.0) == 2.0 and abs(job.ramped(2.0, 6.0, 0.5) - 4.0) < 1e-12

@@ -260,9 +260,17 @@ def yade_column(tmp):
 
 
 def main():
+    global LIGGGHTS
     hand_network()
     bad_arrays()
     with tempfile.TemporaryDirectory() as tmp:
+        # the fixture's files, copied once: a concurrent run of the fixture rewrites them in place
+        import shutil
+        copy = os.path.join(tmp, "liggghts-small")
+        os.makedirs(copy)
+        for f in ("atoms.dump", "pairs.dump", "walls.dump", "walls.stl"):
+            shutil.copy(os.path.join(LIGGGHTS, f), copy)
+        LIGGGHTS = copy
         liggghts_packing(tmp)
         readme_example(tmp)
         yade_column(tmp)

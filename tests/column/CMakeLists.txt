@@ -21,14 +21,12 @@ add_test(NAME column_compact_dry
          COMMAND sh -c "'${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compact '${YADE_EXECUTABLE}' '${script}' '${dir}/unbroken' '${dir}/compact' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compare '${dir}/unbroken' '${dir}/compact/run'")
 add_test(NAME column_from_packing
          COMMAND sh -c "rm -rf '${dir}/from-packing' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --packing '${dir}/unbroken/snapshots/00_hydrostatic.h5' --stop-after 0 --out '${dir}/from-packing' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_from_packing.py' '${dir}/unbroken' '${dir}/from-packing'")
-# The same column between frictionless walls: the one-dimensional Terzaghi reference (sigma'/sigma'0 =
-# 1 - i/i_cr per layer, i_cr within 15 %), which the production walls' silo effect does not allow.
+# The same column between frictionless walls: the one-dimensional Terzaghi reference for the stresses
+# (sigma'/sigma'0 = 1 - i/i_cr per layer), which the production walls' silo effect does not allow; the
+# no-slip walls' share of the pressure drop against Mehta-Hawley's wetted-surface share, and the onset
+# against the balance that share gives (check_wall_share.py).
 add_test(NAME column_frictionless
-         COMMAND sh -c "rm -rf '${dir}/frictionless' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --out '${dir}/frictionless' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py' '${dir}/frictionless' --frictionless")
-# The same column with the corrected drag (docs/drag.md): the no-slip walls' share of the pressure drop
-# against Mehta-Hawley's wetted-surface share, and the onset against the balance that share gives.
-add_test(NAME column_frictionless_corrected
-         COMMAND sh -c "rm -rf '${dir}/frictionless-corrected' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --set weighting=gap --set radius_shift=None --set radius_shift_over_d=None --out '${dir}/frictionless-corrected' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_wall_share.py' '${dir}/frictionless-corrected'")
+         COMMAND sh -c "rm -rf '${dir}/frictionless' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set mu_wall=0.0 --out '${dir}/frictionless' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_column_physics.py' '${dir}/frictionless' --frictionless && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_wall_share.py' '${dir}/frictionless'")
 # --dry-from the unbroken run's dry state with frictionless walls (re-friction) against column_frictionless's
 # rest state, deposited between frictionless walls from the start.
 add_test(NAME column_refriction
@@ -70,7 +68,7 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_from_packing column_compact_dry
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
-                     column_compare column_compact_resume column_carry column_frictionless_corrected PROPERTIES
+                     column_compare column_compact_resume column_carry PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 # scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).

@@ -12,7 +12,9 @@ and the bed lifts well above Terzaghi's i_cr (Janssen's silo effect, in which th
 resists the bed's expansion). The checks that hold whatever the walls carry are therefore used:
 steady stages, Darcy's law and a bound against Ergun for the discharge, sigma' falling monotonically, R and B_R,
 failure at 1.5 i_cr, and a measured i_cr that frictional walls can only raise. With --frictionless (a
-run with --set mu_wall=0.0) the one-dimensional Terzaghi reference applies and is checked too.
+run with --set mu_wall=0.0) the one-dimensional Terzaghi reference applies to the stresses and is checked
+too; the walls stay no-slip for the water and take a share of the pressure drop, against which
+tests/column/check_wall_share.py checks the onset.
 Exits non-zero listing every failed check.
 """
 import csv
@@ -76,14 +78,15 @@ for k in [0] + pre:
 # Discharge: the bed's throughput (the lattice's mass flux through its slices, StageRow.q_throughput; the
 # fluid-weighted q undercounts it in the partly solid cells). At rest: no net flow (|q| below 2 % of the
 # discharge at 0.5 i_cr: the lattice's residual pressure waves). Below i_cr: Darcy's law q = K i, every
-# stage within 10 % of the least-squares line through the origin (measured 1.0 %). The magnitude: K /
-# K_Ergun (Ergun's viscous term, 150, at the bed's porosity and Sauter diameter; docs/design.md, "Validation
-# references") measured 1.10 (1.32 x Kozeny-Carman). The lattice at 5 cells per d_min is too permeable: the
-# fixed dense bed of studies/convergence/ergun_column.py, measured the same way (throughput against the pressure
-# gradient), gives 2.19 / 1.89 / 1.28 / 1.05 x Ergun at 4.8 / 5.33 / 8 / 12 cells per d_min
-# (docs/convergence/ergun_dense.csv), falling with refinement. The check is K / K_Ergun in [0.8, 2.2]:
-# below 0.8 the drag is higher than Ergun's, which no resolution of this lattice gave; above 2.2, more
-# permeable than the coarsest fixed bed (a wrong seepage force, or a discharge counted wrong, does either).
+# stage within 10 % of the least-squares line through the origin (measured 2.5 %). The magnitude against
+# Ergun's viscous term (150, the bed's porosity and Sauter diameter) with Mehta-Hawley's wall factor
+# (fluidise.bed.wall_factor; the column is 5 d_max wide): random packings of this sand, resolved, are
+# 0.88 x Ergun (docs/drag.md), and the column's corrected drag at 5 cells per d_min is within -0.1 .. +15 %
+# of the resolved permeability, so the expected ratio is ~0.9-1.0 if Ergun with the wall factor were exact;
+# Ergun itself scatters by ~20-30 % against experiments. The check is K / K_Ergun,walls in [0.6, 1.3]
+# (measured 0.78; 0.55 x Ergun without the wall factor): above 1.3, the lattice is as permeable as without
+# its drag correction (1.55 with --set weighting=tau --set radius_shift=0 --set radius_shift_over_d=0);
+# below 0.6, more drag than a resolved bed would give against Ergun.
 def q_through(r):
     return float(r["q_throughput"])
 
@@ -95,9 +98,9 @@ fl = summary["flow"]
 check(fl is not None and fl["discharge"] == "throughput", "the flow curve is the bed's throughput")
 check(fl is not None and fl["K_darcy_max_deviation"] < 0.10,
       "Darcy: stages below i_cr within %.1f %% of q = K i (tolerance 10 %%)" % (100 * fl["K_darcy_max_deviation"]))
-check(fl is not None and 0.8 <= fl["K_ratio_ergun"] <= 2.2,
-      "K_Darcy / K_Ergun = %.3f in [0.8, 2.2] (K / K_Kozeny-Carman %.3f; the fluid-weighted discharge's K %.3f x "
-      "Kozeny-Carman)" % (fl["K_ratio_ergun"], fl["K_ratio_kozeny_carman"], fl["K_darcy_weighted"] / fl["K_kozeny_carman"]))
+check(fl is not None and fl["K_ratio_ergun_walls"] is not None and 0.6 <= fl["K_ratio_ergun_walls"] <= 1.3,
+      "K_Darcy / K_Ergun,walls = %s in [0.6, 1.3] (K / K_Ergun %.3f, K / K_Kozeny-Carman %.3f)"
+      % (fl and fl["K_ratio_ergun_walls"], fl["K_ratio_ergun"], fl["K_ratio_kozeny_carman"]))
 
 # Effective stress below i_cr: the seepage relieves the grains. Monotonic fall of the bed's sigma'/sigma'0
 # with i_o (each stage at most 2 % above the previous one: grain-scale fluctuation), and at 0.5 i_cr the
@@ -108,7 +111,9 @@ check(all(b <= a + 0.02 for a, b in zip([1.0] + ratios, ratios)),
 k = stage_at(0.5)
 for l in bottom:
     r = szz(k, l) / szz(0, l)
-    if frictionless:  # Terzaghi: sigma'(i) = sigma'0 (1 - i/i_cr) at every depth; 0.15: grain-scale stresses
+    # Terzaghi: sigma'(i) = sigma'0 (1 - i/i_cr) at every depth; 0.15: grain-scale stresses. The walls' share s
+    # of the pressure drop (0.16 here, check_wall_share.py) lifts it to 1 - (1 - s) i/i_cr = 0.58 (measured 0.58).
+    if frictionless:
         check(abs(r - 0.5) <= 0.15, "0.5 i_cr: layer %d sigma'zz/sigma'zz0 = %.3f within 0.5 +/- 0.15" % (l + 1, r))
     else:
         check(0.35 <= r < 1.0, "0.5 i_cr: layer %d sigma'zz/sigma'zz0 = %.3f in [0.35, 1)" % (l + 1, r))
@@ -120,7 +125,8 @@ check(dh < 0.01, "0.5 i_cr: bed height change %.2f %% < 1 %%" % (100 * dh))
 # Above critical (i_o = 1.5 i_cr): the bed lifts off. References: sigma' of the bottom layer below 10 %
 # of hydrostatic (a lifted plug pressed against the top sieve keeps some stress in its upper part); R < 1
 # (Haq et al.'s instability criterion) in the two bottom layers; B_R above its value at 0.5 i_cr; the
-# bed top rises by more than 5 % (a static bed moves < 1 %, above).
+# bed top rises by more than 2 % within the stage (a static bed moves < 1 %, above; the rise in the stage's
+# time is carried by the discharge, q = K i, measured 2.7 %).
 k2 = stage_at(1.5)
 r = szz(k2, n_l - 1) / szz(0, n_l - 1)
 check(r < (0.05 if frictionless else 0.10), "1.5 i_cr: bottom layer sigma'zz/sigma'zz0 = %.4f < %.2f"
@@ -131,16 +137,14 @@ for l in bottom:
     b1, b2 = snaps[k]["layers"][l]["B_R"], snaps[k2]["layers"][l]["B_R"]
     check(b2 > b1, "1.5 i_cr: layer %d B_R %.1f %% > %.1f %% at 0.5 i_cr" % (l + 1, b2, b1))
 rise = (float(rows[k2]["bed_top"]) - top0) / top0
-check(rise > 0.05, "1.5 i_cr: bed top rose by %.1f %% > 5 %%" % (100 * rise))
+check(rise > 0.02, "1.5 i_cr: bed top rose by %.1f %% > 2 %%" % (100 * rise))
 
-# Onset: the zero of the bed's sigma'/sigma'0 line against i_hyd before failure. Between frictionless walls
-# within 15 % of Terzaghi's (Gs - 1)(1 - n) for this sample's porosity; between frictional walls it can
-# only be higher (walls resist the uplift; 5 % below allowed for the fit's scatter).
+# Onset: the zero of the bed's sigma'/sigma'0 line against i_hyd before failure. Between frictional walls it
+# can only be above Terzaghi's (Gs - 1)(1 - n) for this sample's porosity (walls resist the uplift, and take
+# a share of the pressure drop; 5 % below allowed for the fit's scatter). Between frictionless walls the
+# reference is the balance with the walls' share of the pressure drop (check_wall_share.py).
 m = summary["i_cr_measured"]
-if frictionless:
-    check(m is not None and abs(m - i_cr) / i_cr < 0.15,
-          "onset i_cr = %s vs Terzaghi %.4f (within 15 %%)" % (None if m is None else "%.4f" % m, i_cr))
-else:
+if not frictionless:
     check(m is not None and m > 0.95 * i_cr,
           "onset i_cr = %s >= 0.95 x Terzaghi %.4f (frictional walls only raise it)" % (
               None if m is None else "%.4f" % m, i_cr))

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
-"""The corrected drag in the test column between frictionless walls: where the seepage's pressure drop goes.
+"""The test column between frictionless walls: where the seepage's pressure drop goes.
 
 usage: /usr/bin/python3 tests/column/check_wall_share.py RUN_DIR
-       (RUN_DIR: scripts/fluidisation_column.py --preset test --set mu_wall=0.0 --set weighting=gap
-       --set radius_shift=None --set radius_shift_over_d=None --out RUN_DIR)
+       (RUN_DIR: scripts/fluidisation_column.py --preset test --set mu_wall=0.0 --out RUN_DIR; the column's
+       drag, the corrected one of docs/drag.md)
 
 The walls are frictionless for the grains but no-slip for the water, so the pressure drop dp A across the
 bed is shared between the grains (the seepage force F_f) and the walls' shear on the water
@@ -14,14 +14,15 @@ grains at rest). References:
   flow.wall_factor; 0.158 for this column). Measured 0.161-0.165 at 5 d_max wide and 0.096-0.101 against
   0.102 at 8 d_max (docs/drag/wall_share.md). Band: 25 % of the reference. The wetted-surface estimate
   leaves out that a flat wall loosens the packing within half a grain of it (more flow, more shear there),
-  and the three stages scatter by 3 %; the uncorrected lattice's 0.06 (its bed 2 x too permeable, the
-  walls exact) is 63 % below it and fails.
+  and the three stages scatter by 3 %; the uncorrected lattice's 0.06 (--set weighting=tau --set radius_shift=0
+  --set radius_shift_over_d=0: its bed 2 x too permeable, the walls exact) is 63 % below it and fails.
 - the measured onset (summary.json i_cr_measured, the zero of the bed's sigma'/sigma'0 line against the
   bed's i_hyd) against the force balance: the bed lifts when the grains' share of the pressure drop carries
   their buoyant weight, i_total = i_Terzaghi / (1 - s), s the mean share below the onset; the bed's i_hyd
   (its analysed layers) exceeds the whole bed's i_total by the ratio of the two, measured per stage.
-  Measured +4.5 % (+2.7 % with the uncorrected drag); band 10 %: the line through three stages of grain-scale stresses, whose points lie up to
-  0.03 off it. A seepage force that lost or invented momentum would move i_cr by the lost fraction.
+  Measured +4.5 % (+2.7 % with the uncorrected drag); band 10 %: the line through three stages of
+  grain-scale stresses, whose points lie up to 0.03 off it. A seepage force that lost or invented momentum
+  would move i_cr by the lost fraction.
 Exits non-zero listing every failed check.
 """
 import os

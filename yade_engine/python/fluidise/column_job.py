@@ -101,12 +101,14 @@ P = dict(
     tau=0.56,                 # relaxation time [-] (the seed paper's Ergun-calibrated value)
     collision="bgk",          # "bgk" or "trt"
     solid_operator="nt",      # PSM operator: "nt" (Owen et al. Eq. 28, the paper's) or "solid-eq" (Eq. 33)
-    weighting="tau",          # PSM weight B: "tau" (Noble-Torczynski), "gap" (and B = eps in cells shared by grains), "eps"
-    radius_shift=0.0,         # hydrodynamic radius r + (radius_shift + radius_shift_over_d / d) dx, d in cells
-    radius_shift_over_d=0.0,  # [dx^2]; None: the value calibrated for the setting. The corrected drag is
-    #                         --set weighting=gap --set radius_shift=None --set radius_shift_over_d=None: random
-    #                         packings of this sand at 5 cells per d_min within -0.1 .. +15 % of their resolved
-    #                         permeability, against 1.9-2.6x with this default (docs/drag.md)
+    # The corrected drag (docs/drag.md): weights "gap" and the hydrodynamic radius calibrated for the setting
+    # (None). Random packings of this sand at 5 cells per d_min are within -0.1 .. +15 % of their resolved
+    # permeability with it, 1.9-2.6x too permeable with Noble-Torczynski weights and the grains' radius
+    # (--set weighting=tau --set radius_shift=0 --set radius_shift_over_d=0).
+    weighting="gap",          # PSM weight B: "gap" (Noble-Torczynski, and B = the solid fraction in cells shared
+    #                         by grains), "tau" (Noble-Torczynski), "eps"
+    radius_shift=None,        # hydrodynamic radius r + (radius_shift + radius_shift_over_d / d) dx, d in cells
+    radius_shift_over_d=None,  # [dx^2]; None (both): the values calibrated for the setting (lbm/HydrodynamicRadius.cpp)
     shear_law="incremental",  # tangential contact law in the wet stages: "incremental" (YADE's Hertz-Mindlin) or
     #                         "total" (LIGGGHTS's total-displacement spring, the paper's: fluidise.yade.TotalShearSpring;
     #                         a Python loop per DEM step, for measuring its effect on small beds; serial runs only)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # lbm-bench: MLUPS of the fluid and PSM sweeps against an in-run triad roofline (prints a machine-readable
-# last line). lbm-validate: one validation case per call, CSV line out (driven by scripts/lbm_validation.py).
+# last line). lbm-validate: one validation case per call, CSV line out (driven by studies/lbm/lbm_validation.py).
 add_executable(lbm-bench LbmBench.cpp Triad.cpp)
 target_link_libraries(lbm-bench PRIVATE lbm fluidise_warnings)
 set_target_properties(lbm-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

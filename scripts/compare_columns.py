@@ -6,8 +6,8 @@ frictionless walls.
 usage: /usr/bin/python3 scripts/compare_columns.py NAME=REPORT_DIR [NAME=REPORT_DIR ...] -o OUT.md [--figure OUT.png]
 
 REPORT_DIR is a column report: a finished run's directory or a partial report (scripts/reference_run.sh
---partial, docs/reference/partial), each with summary.json and layers.csv. Writes a Markdown table (and
-the figure) atomically, to a temporary name renamed at the end.
+--partial, e.g. docs/reference-wall0/partial), each with summary.json and layers.csv. Writes a Markdown
+table (and the figure) atomically, to a temporary name renamed at the end.
 """
 import csv
 import json

@@ -45,7 +45,7 @@ protected:
     fs::path dir_;
 };
 
-// Reference: the file list of issue 13 / analysis/README.md; the hand network has 6 grains and 10
+// Reference: the file list of analysis/README.md; the hand network has 6 grains and 10
 // contact rows; the .pvd lists each file once at its snapshot's time (0 and 1.5 s).
 TEST_F(ExportCli, WritesViewsAndSeries) {
     const auto r = fluidise("export a.h5 b.h5 --reference a.h5 --layers 2 -o vtk/out");

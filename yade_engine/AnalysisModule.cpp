@@ -15,6 +15,7 @@
 #include "ConstraintRatio.hpp"
 #include "ContactNetwork.hpp"
 #include "CoordinationNumber.hpp"
+#include "CriticalOnset.hpp"
 #include "HydraulicGradient.hpp"
 #include "LayerBinning.hpp"
 #include "SeriesAnalysis.hpp"
@@ -171,6 +172,9 @@ PYBIND11_MODULE(_analysis, m) {
     py::register_exception<importer::ImportError>(m, "ImportError", PyExc_ValueError);
     py::register_exception<analysis::SeriesError>(m, "SeriesError", PyExc_ValueError);
     py::register_exception<analysis::OutputError>(m, "OutputError", PyExc_OSError);
+    // the lift-off test of the onset (a bed has lifted off its floor when the bottom layer's sigma'/sigma'0 is
+    // below it): CriticalOnset's default, the one definition
+    m.attr("LIFT_OFF_SIGMA_RATIO") = analysis::CriticalOnset::Params{}.sigmaRatio;
 
     py::class_<snapshot::Domain>(m, "Domain")
         .def_readonly("box_min", &snapshot::Domain::boxMin)

@@ -37,7 +37,11 @@ from . import _analysis as _a
 __all__ = ["Snapshot", "SnapshotError", "LiggghtsError", "AnalysisWarning", "read", "from_arrays", "from_liggghts",
            "from_yade", "from_dict", "ContactNetwork", "Layers", "CoordinationNumber", "StableFraction",
            "SlidingIndex", "ConstraintRatio", "BrokenContacts", "Stress", "VoidRatio", "HydraulicGradient",
-           "analyse", "analyse_series"]
+           "analyse", "analyse_series", "LIFT_OFF_SIGMA_RATIO"]
+
+#: A bed has lifted off its floor when its bottom layer's sigma'_zz / sigma'_zz0 is below this (the onset's
+#: failure test, analysis/CriticalOnset.hpp).
+LIFT_OFF_SIGMA_RATIO = _a.LIFT_OFF_SIGMA_RATIO
 
 Snapshot = _a.Snapshot
 Snapshot.__doc__ = """One snapshot in memory (schema v1, SI units), as the C++ library holds it.

@@ -94,11 +94,17 @@ def onset(series, meta):
     return out
 
 
+def _lift_off():
+    """The lift-off test's threshold on the bottom layer's sigma'/sigma'0 (the analysis's one definition)."""
+    from .analysis import LIFT_OFF_SIGMA_RATIO
+    return LIFT_OFF_SIGMA_RATIO
+
+
 def lifted_off(series):
     """Whether a stage of the series has lifted the bed off the floor (the bottom layer's sigma'/sigma'0
-    below 0.05, analysis/CriticalOnset.hpp's failure test)."""
+    below fluidise.analysis.LIFT_OFF_SIGMA_RATIO, analysis/CriticalOnset.hpp's failure test)."""
     bottom = sigma_ratio(series)[-1]
-    return any(v is not None and v < 0.05 for v in bottom[1:])
+    return any(v is not None and v < _lift_off() for v in bottom[1:])
 
 
 def flow_curve(meta):
@@ -235,11 +241,12 @@ def summary_text(sm):
         "%-38s %10s" % ("  counting same-layer contacts only", "%s / %s" % (
             _fmt(sm["layers"][0].get("Z_in_layer_rest")), _fmt(sm["layers"][-1].get("Z_in_layer_rest")))),
         ("(onset state: %s, i_o = %s, the last stage before the bed lifts off the floor, i.e. before the bottom "
-         "layer's sigma'/sigma'0 falls below 5 %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]))
+         "layer's sigma'/sigma'0 falls below %g %%)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), 100 * _lift_off())
          if sm["onset_stage"] and sm.get("lifted_off", True) else
          "(onset state: %s, i_o = %s, the stage of lowest sigma'/sigma'0: NO stage lifted the bed off the floor (the "
-         "bottom layer kept >= %.3f of its sigma'0; the lift-off test is < 0.05), so these are that stage's values, "
-         "not an onset's)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), sm["bottom_sigma_ratio_min"])
+         "bottom layer kept >= %.3f of its sigma'0; the lift-off test is < %g), so these are that stage's values, "
+         "not an onset's)" % (sm["onset_stage"], _fmt(sm["onset_i_o"]), sm["bottom_sigma_ratio_min"],
+                              _lift_off())
          if sm["onset_stage"] else "(onset state: not reached: no stage has lifted the bed off the floor)"),
         "",
         "layers: " + sm["layer_note"],

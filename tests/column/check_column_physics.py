@@ -85,9 +85,9 @@ for k in [0] + pre:
 # of the resolved permeability, so the expected ratio is ~0.9-1.0 if Ergun with the wall factor were exact;
 # Ergun itself scatters by ~20-30 % against experiments. The check is K / K_Ergun,walls in [0.6, 1.3]
 # (measured 0.77 and 0.78 between frictional and frictionless walls; 0.54-0.55 x Ergun without the wall
-# factor): above 1.3, the lattice is as permeable as without
-# its drag correction (1.55 with --set weighting=tau --set radius_shift=0 --set radius_shift_over_d=0);
-# below 0.6, more drag than a resolved bed would give against Ergun.
+# factor): above 1.3, the lattice is as permeable as without its drag correction (1.55 with --set
+# weighting=tau --set radius_shift=0 --set radius_shift_over_d=0); below 0.6, more drag than a resolved bed
+# would give against Ergun.
 def q_through(r):
     return float(r["q_throughput"])
 

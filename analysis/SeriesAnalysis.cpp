@@ -11,17 +11,13 @@
 
 namespace analysis {
 
-namespace {
-
-snapshot::Snapshot load(const std::string& path) {
+snapshot::Snapshot loadSnapshot(const std::string& path) {
     try {
         return snapshot::readSnapshot(path);
     } catch (const snapshot::SnapshotError& e) {
         throw SeriesError(e.what());
     }
 }
-
-} // namespace
 
 std::string thinSlabWarning(const SnapshotRow& row) {
     std::ostringstream m;
@@ -46,7 +42,7 @@ SeriesAnalysis::SeriesAnalysis(const Params& params) : params_(params), analysis
 
 SeriesAnalysis::~SeriesAnalysis() = default;
 
-void SeriesAnalysis::setReference(const std::string& file) { setReference(load(file), file); }
+void SeriesAnalysis::setReference(const std::string& file) { setReference(loadSnapshot(file), file); }
 
 void SeriesAnalysis::setReference(const snapshot::Snapshot& ref, const std::string& name) {
     ref_ = ref; // LayerAnalysis keeps a reference to it: ref_ is not reassigned after this
@@ -86,7 +82,7 @@ void SeriesAnalysis::add(const std::string& file) {
         addRow(it->second, file);
         return;
     }
-    add(load(file), file);
+    add(loadSnapshot(file), file);
 }
 
 void SeriesAnalysis::add(const snapshot::Snapshot& snap, const std::string& name) {

@@ -25,6 +25,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+//! Reads and validates snapshot \p path; a snapshot::SnapshotError becomes a SeriesError with its message.
+snapshot::Snapshot loadSnapshot(const std::string& path);
+
 //! Builds a LayerTable snapshot by snapshot (add), then finish() adds the onset analysis when asked.
 //! Notes and warnings (what `fluidise analyse` prints on stderr, without its "fluidise analyse: "
 //! prefix) are collected in messages(), in the order they arise.

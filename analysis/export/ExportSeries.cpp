@@ -14,14 +14,6 @@ namespace analysis {
 
 namespace {
 
-snapshot::Snapshot load(const std::string& path) {
-    try {
-        return snapshot::readSnapshot(path);
-    } catch (const snapshot::SnapshotError& e) {
-        throw SeriesError(e.what());
-    }
-}
-
 //! NAME of NAME.h5 (the file name without its last extension).
 std::string stemOf(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
@@ -38,7 +30,7 @@ ExportedSeries exportSeries(const std::vector<std::string>& files, const std::st
     SnapshotViews views(params);
     std::optional<snapshot::Snapshot> ref;
     if (reference) {
-        ref = load(*reference);
+        ref = loadSnapshot(*reference);
         try {
             views.setReference(*ref);
         } catch (const std::invalid_argument& e) {
@@ -53,7 +45,7 @@ ExportedSeries exportSeries(const std::vector<std::string>& files, const std::st
     std::vector<vtk::CollectionEntry> series;
     std::map<double, std::string> times;
     for (const auto& f : files) {
-        const snapshot::Snapshot snap = load(f);
+        const snapshot::Snapshot snap = loadSnapshot(f);
         try {
             views.compute(snap);
         } catch (const std::invalid_argument& e) {

@@ -12,7 +12,6 @@
 // Last line (machine-readable): step_baseline_ms= step_corrected_ms= ratio_median= ratio_min= ratio_max=
 // cpu_ratio_median= cpu_ratio_min= cpu_ratio_max=
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -25,14 +24,11 @@
 #include "lbm/HydrodynamicRadius.hpp"
 #include "lbm/LbmSolver.hpp"
 #include "lbm/cases/DragCases.hpp"
+#include "lbm/cases/ValidationCases.hpp"
 
 using namespace lbm;
 
 namespace {
-
-double seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 //! CPU time of the process [s]: on a loaded machine a single-thread run's CPU time per step is not inflated
 //! by the time slices other processes take, as its wall time is.
@@ -100,13 +96,13 @@ void coupledBlock(Case& c, const Bed& bed, std::mt19937& rng, int steps) {
   std::uniform_real_distribution<Real> jiggle(-2e-3, 2e-3);
   const std::size_t np = bed.radius.size();
   const std::vector<Real> vel(3 * np, 0.0);
-  const double t0 = seconds(), c0 = cpuSeconds();
+  const double t0 = cases::wallSeconds(), c0 = cpuSeconds();
   for (int s = 0; s < steps; ++s) {
     for (std::size_t k = 0; k < c.pos.size(); ++k) c.pos[k] = bed.pos[k] + jiggle(rng);
     c.solver->setParticles(np, c.pos.data(), vel.data(), nullptr, bed.radius.data());
     c.solver->step();
   }
-  c.msPerStep.push_back(1e3 * (seconds() - t0) / steps);
+  c.msPerStep.push_back(1e3 * (cases::wallSeconds() - t0) / steps);
   c.cpuMsPerStep.push_back(1e3 * (cpuSeconds() - c0) / steps);
 }
 

@@ -3,11 +3,16 @@
 a quarter of YADE's dry.bin.gz) from RUN_DIR/checkpoint/dry.bin.gz, for runs made before the column wrote it
 itself. ``--dry-from`` accepts a checkpoint/ with dry.json and dry.npz only.
 
-usage: yade -n -x scripts/compact_dry_state.py RUN_DIR
+With --deposition, the compact copy of a dry stage in progress (deposit_NNNN.npz beside the YADE save that
+checkpoint/deposit.json names, which then names it too; fluidise.carry takes it along), for runs whose
+column did not write it. The run must not be running (it rewrites deposit.json at its next checkpoint).
+
+usage: yade -n -x scripts/compact_dry_state.py [--deposition] RUN_DIR
 """
 import inspect
 import json
 import os
+import re
 import sys
 
 _here = os.path.dirname(os.path.abspath(inspect.getframeinfo(inspect.currentframe()).filename))
@@ -15,8 +20,33 @@ sys.path.append(os.path.join(_here, "..", "build", "python"))  # after $PYTHONPA
 import fluidise.yade as fy  # noqa: E402
 
 
+def deposition(run_dir):
+    ck = os.path.join(run_dir, "checkpoint")
+    path = os.path.join(ck, "deposit.json")
+    try:
+        with open(path) as f:
+            dep = json.load(f)
+        scene = os.path.join(ck, dep["scene"])
+        O.load(scene)
+    except (OSError, ValueError, KeyError, RuntimeError) as e:
+        print("compact_dry_state: %s: no dry stage in progress (%s)" % (path, e), file=sys.stderr)
+        return 2
+    dep["state"] = re.sub(r"\.bin\.gz$", "", dep["scene"]) + ".npz"
+    out = os.path.join(ck, dep["state"])
+    fy.save_state(O, dep["ids"], out)
+    with open(path + ".tmp", "w") as f:
+        json.dump(dep, f)
+    os.replace(path + ".tmp", path)
+    print("compact_dry_state: %s (%d grains, %d contacts, %.1f MB; %s %.1f MB), named in %s"
+          % (out, len(dep["ids"]), sum(1 for it in O.interactions if it.isReal), os.path.getsize(out) / 1e6,
+             dep["scene"], os.path.getsize(scene) / 1e6, path), file=sys.stderr)
+    return 0
+
+
 def main(argv):
-    if len(argv) != 1:
+    if len(argv) == 2 and argv[0] == "--deposition":
+        return deposition(argv[1])
+    if len(argv) != 1 or argv[0].startswith("--"):
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
     ck = os.path.join(argv[0], "checkpoint")

@@ -17,8 +17,8 @@
 # keeps its own). A variant of the reference bed goes to its own OUT and DOCS, e.g. the same bed between
 # frictionless walls: --set mu_wall=0.0 results/reference-wall0 docs/reference-wall0. Since only its friction
 # differs, it starts from the same dry state and does its friction stage again (--dry-from's re-friction).
-# Between periodic sides (--set lateral=periodic) it deposits its own bed: a dry state between walls does
-# not fit a periodic cell, and a periodic one needs YADE's save, not the compact copy DOCS/dry keeps.
+# Between periodic sides (--set lateral=periodic) it deposits its own bed (a dry state between walls does
+# not fit a periodic cell), or starts from its own DOCS/dry once it has one.
 # --stages LIST (the column script's) replaces the preset's stages of a fresh run.
 #
 # --checkpoint-every SECONDS is passed on (the column script's default: 1800).
@@ -26,9 +26,12 @@
 # With --carry it does what --partial does and also keeps in DOCS/carry what the run needs to go on from
 # its last compact state (a completed stage, or a stage in progress past its ramp) on another machine,
 # where OUT is gone (fluidise.carry: that state, the reference snapshot, the analysis of the completed
-# stages; ~13 MB for the reference run; commit it). Without a run in OUT, a DOCS/carry is where the run
-# goes on from (before DOCS/dry), after a fluid spin-up; the report takes the earlier stages' analysis from
-# it (fluidise analyse --prior).
+# stages; ~13 MB for the reference run; commit it). A run still in its dry stages is carried as its dry
+# stage in progress (deposit.json and its compact copy, ~5 MB; no report: there is no stage yet); stop
+# the run first if its deposit.json names no compact copy (a run started by an older column: the copy is
+# made here from its YADE save). Without a run in OUT, a DOCS/carry is where the run goes on from (before
+# DOCS/dry), after a fluid spin-up; the report takes the earlier stages' analysis from it (fluidise
+# analyse --prior).
 #
 # usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial | --carry] [--set KEY=VALUE ...]
 #          [--stages LIST] [--checkpoint-every SECONDS] [OUT] [DOCS] > reference.log 2>&1 &
@@ -90,6 +93,18 @@ if [ "$keep_dry" = 1 ]; then
   exit $?
 fi
 pyenv=(env "PYTHONPATH=$root/build/python${PYTHONPATH:+:$PYTHONPATH}" "FLUIDISE_CLI=${FLUIDISE_CLI:-$root/build/bin/fluidise}")
+in_dry_stages() {  # OUT holds a dry stage in progress and nothing further
+  [ -f "$out/checkpoint/deposit.json" ] && [ ! -f "$out/checkpoint/dry.json" ] && [ ! -f "$out/checkpoint/stage.json" ] \
+    && [ ! -f "$out/checkpoint/meta.json" ]
+}
+if [ "$carry" = 1 ] && in_dry_stages; then
+  if ! /usr/bin/python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1])).get("state") else 1)' \
+       "$out/checkpoint/deposit.json"; then
+    yade -n -x "$root/scripts/compact_dry_state.py" --deposition "$out"
+  fi
+  "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry out "$out" "$docs/carry"
+  exit 0
+fi
 if [ "$partial" = 1 ]; then
   report="$(mktemp -d)"
   stage="$(mktemp -d)"
@@ -125,12 +140,12 @@ if [ ! -f "$out/summary.json" ]; then
   if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/stage.json" ] || [ -f "$out/checkpoint/dry.json" ] \
      || [ -f "$out/checkpoint/deposit.json" ]; then
     yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
-  elif [ -f "$docs/carry/checkpoint/stage.json" ]; then  # a run carried here (--carry) without OUT
+  elif [ -f "$docs/carry/checkpoint/stage.json" ] || [ -f "$docs/carry/checkpoint/deposit.json" ]; then  # a run carried here (--carry) without OUT
     rm -rf "$out"
     "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry in "$docs/carry" "$out"
     yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
-  elif [ "$periodic" = 0 ] && { [ -f "$docs/dry/checkpoint/dry.npz" ] || [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; }; then
-    dry="$docs/dry"  # its own, or a variant's: the reference bed's dry state
+  elif [ -f "$docs/dry/checkpoint/dry.npz" ] || { [ "$periodic" = 0 ] && [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; }; then
+    dry="$docs/dry"  # its own, or (between walls) a variant's: the reference bed's dry state
     [ -f "$dry/checkpoint/dry.npz" ] || dry="$root/docs/reference/dry"
     rm -rf "$out"
     yade -j2 -n -x "$script" --preset reference --yes --dry-from "$dry" --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
@@ -139,7 +154,7 @@ if [ ! -f "$out/summary.json" ]; then
     yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
   fi
 fi
-[ "$periodic" = 0 ] && [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true
+[ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true
 # The final report replaces the report's own files in DOCS, and the carried copy and the partial report,
 # which a finished run makes obsolete; whatever else DOCS holds (its dry state, notes, earlier runs'
 # reports) stays. Each piece is written to a temporary name and renamed.

@@ -63,6 +63,16 @@ add_test(NAME column_buoyant_deposition
 # layers unload as Terzaghi's one-dimensional balance (check_periodic.py).
 add_test(NAME column_periodic
          COMMAND sh -c "rm -rf '${dir}/periodic' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --set lateral=periodic --stages 0.5,0.75,0.9 --out '${dir}/periodic' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_periodic.py' '${dir}/periodic'")
+# The periodic column's compact copies: its compact dry state alone as --dry-from, to the hydrostatic stage;
+# and its dry stages killed (in the friction stage, and in the deposition), carried (fluidise.carry) and
+# resumed from the compact copy alone (column_resume.py deposition --compact), against column_periodic.
+add_test(NAME column_compact_dry_periodic
+         COMMAND sh -c "'${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compact '${YADE_EXECUTABLE}' '${script}' '${dir}/periodic' '${dir}/compact-periodic' --set lateral=periodic && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compare '${dir}/periodic' '${dir}/compact-periodic/run'")
+add_test(NAME column_carry_dry_periodic
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py deposition ${YADE_EXECUTABLE}
+                 ${script} ${dir}/periodic ${dir}/carry-dry-periodic --compact --set lateral=periodic)
+set_tests_properties(column_periodic PROPERTIES FIXTURES_SETUP column_periodic_run)
+set_tests_properties(column_compact_dry_periodic column_carry_dry_periodic PROPERTIES FIXTURES_REQUIRED column_periodic_run)
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
 set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden
                      column_compact_resume column_resume_dry PROPERTIES
@@ -77,7 +87,8 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_resume_dry column_from_packing column_compact_dry
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
-                     column_compare column_compact_resume column_carry column_periodic PROPERTIES
+                     column_compare column_compact_resume column_carry column_periodic column_compact_dry_periodic
+                     column_carry_dry_periodic PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")
 
 # scripts/reference_run.sh refuses a stale build/python copy of the package (on a scratch tree: no real run).

@@ -14,9 +14,11 @@ Mode ``deposition``: a dry stage in progress killed (in the friction stage, and 
 deposition) and resumed, against the unbroken run (see deposition()).
 
 usage: /usr/bin/python3 tests/column/column_resume.py run YADE SCRIPT DIR
-       /usr/bin/python3 tests/column/column_resume.py compact YADE SCRIPT UNBROKEN_DIR DIR
+       /usr/bin/python3 tests/column/column_resume.py compact YADE SCRIPT UNBROKEN_DIR DIR [--set KEY=VALUE ...]
        /usr/bin/python3 tests/column/column_resume.py compare UNBROKEN_DIR DIR
-       /usr/bin/python3 tests/column/column_resume.py deposition YADE SCRIPT UNBROKEN_DIR DIR
+       /usr/bin/python3 tests/column/column_resume.py deposition YADE SCRIPT UNBROKEN_DIR DIR [--compact]
+                                                      [--set KEY=VALUE ...]
+(the --set arguments are the unbroken run's: its dry state must be the one they give)
 """
 import json
 import os
@@ -69,21 +71,39 @@ def in_dry(d):
         return None, 0
 
 
-def killed_in_dry(yade, script, d, index, checks):
-    """The test column with a checkpoint at every dry check (--checkpoint-every 0), SIGKILLed once its dry
-    stage ``index`` (0 deposition, 1 friction) is checkpointed after >= ``checks`` checks, resumed to its
-    hydrostatic stage. Returns the checks saved at the kill."""
+def killed_in_dry(yade, script, d, index, checks, sets=(), compact=False):
+    """The test column (with the parameters ``sets``, --set KEY=VALUE ...) with a checkpoint at every dry
+    check (--checkpoint-every 0), SIGKILLed once its dry stage ``index`` (0 deposition, 1 friction) is
+    checkpointed after >= ``checks`` checks, resumed to its hydrostatic stage; with ``compact`` carried
+    first (fluidise.carry out, then in to a new directory that takes the run's place), which resumes from the
+    compact copy alone. Returns the checks saved at the kill."""
+    import glob
     import shutil
-    shutil.rmtree(d, ignore_errors=True)
+    for x in (d, d + ".carry", d + ".in"):
+        shutil.rmtree(x, ignore_errors=True)
     base = [yade, "-n", "-x", script]
     with open(d + ".log", "w") as log:
-        run_until(base + ["--preset", "test", "--checkpoint-every", "0", "--stop-after", "0", "--out", d], log,
+        run_until(base + ["--preset", "test"] + list(sets) + ["--checkpoint-every", "0", "--stop-after", "0", "--out", d], log,
                   lambda: in_dry(d)[0] == index and in_dry(d)[1] >= checks or dry_saved(d),
                   "dry stage %d was checkpointed after %d checks" % (index + 1, checks))
         at, saved = in_dry(d)
         if dry_saved(d) or at != index:
             raise SystemExit("the kill came too late: dry stage %d was over (the checkpoint: stage %s)" % (index + 1, at))
-        print("killed in dry stage %d after %d checks; resuming to the hydrostatic stage" % (index + 1, saved))
+        print("killed in dry stage %d after %d checks; resuming to the hydrostatic stage%s"
+              % (index + 1, saved, " from the compact copy" if compact else ""))
+        if compact:  # carried (fluidise.carry out / in) to a new run directory: the compact copy alone
+            if not glob.glob(os.path.join(d, "checkpoint", "deposit_*.bin.gz")):
+                raise SystemExit("%s: the dry stage's checkpoint has no YADE save" % d)
+            carried = d + ".carry"
+            for args in (["out", d, carried], ["in", carried, d + ".in"]):
+                r = subprocess.run([sys.executable, "-m", "fluidise.carry"] + args, stdout=log, stderr=log)
+                if r.returncode != 0:
+                    raise SystemExit("fluidise.carry %s failed with exit %d; see %s.log" % (" ".join(args), r.returncode, d))
+            if glob.glob(os.path.join(d + ".in", "checkpoint", "*.bin.gz")):
+                raise SystemExit("%s: the carried dry stage holds a YADE save" % carried)
+            shutil.rmtree(d)
+            shutil.rmtree(carried)
+            os.rename(d + ".in", d)
         r = subprocess.run(base + ["--resume", d, "--stop-after", "0"], stdout=log, stderr=log)
     if r.returncode != 0:
         raise SystemExit("--resume in dry stage %d failed with exit %d; see %s.log" % (index + 1, r.returncode, d))
@@ -94,18 +114,25 @@ def killed_in_dry(yade, script, d, index, checks):
     return saved
 
 
-def deposition(yade, script, unbroken, d):
+def deposition(yade, script, unbroken, d, *rest):
     """A dry stage in progress, killed and resumed. In the friction stage (the bed settled): the hydrostatic
     stage then matches the unbroken run's to round-off (compare()). In the deposition (grains still
     falling and colliding, where round-off grows fast): the checks before the kill are the unbroken run's
     bit for bit, and the first check after the resume has the unbroken run's DEM step, contacts and
     unbalanced force to 1e-6 (measured 2.2e-9 three checks in; the rest of the deposition then diverges
     from it as any chaotic path does, to 5 % in the unbalanced force by its end). A resume that lost the
-    velocities, the contacts or the DEM step would miss that by orders of magnitude."""
+    velocities, the contacts or the DEM step would miss that by orders of magnitude. Carried and resumed
+    from the compact copy (--compact, on the periodic column): measured 1.6e-17 m after the friction-stage
+    kill and 1e-11 at the first check after the deposition kill; a restore that made its contacts afresh
+    without their saved normals (the shear force's turn of the step before skipped) is 2.5e-4 off there.
+    ``rest``: --compact (resume from the compact copies alone) and the test column's --set KEY=VALUE
+    arguments (the unbroken run's)."""
+    compact = "--compact" in rest
+    sets = [x for x in rest if x != "--compact"]
     os.makedirs(d, exist_ok=True)
-    killed_in_dry(yade, script, os.path.join(d, "in-friction"), 1, 1)
+    killed_in_dry(yade, script, os.path.join(d, "in-friction"), 1, 1, sets, compact)
     compare(unbroken, os.path.join(d, "in-friction"))
-    saved = killed_in_dry(yade, script, os.path.join(d, "in-deposition"), 0, 3)
+    saved = killed_in_dry(yade, script, os.path.join(d, "in-deposition"), 0, 3, sets, compact)
     with open(os.path.join(unbroken, "checkpoint", "meta.json")) as f:
         a = json.load(f)["dry"][0]["checks"]
     with open(os.path.join(d, "in-deposition", "checkpoint", "meta.json")) as f:
@@ -157,7 +184,7 @@ def run(yade, script, d):
         f.write(str(k + 1))
 
 
-def compact(yade, script, unbroken, d):
+def compact(yade, script, unbroken, d, *sets):
     import shutil
     shutil.rmtree(d, ignore_errors=True)
     ck = os.path.join(d, "dry", "checkpoint")
@@ -165,8 +192,8 @@ def compact(yade, script, unbroken, d):
     for f in ("dry.json", "dry.npz"):
         shutil.copy(os.path.join(unbroken, "checkpoint", f), ck)
     run_dir = os.path.join(d, "run")
-    r = subprocess.run([yade, "-n", "-x", script, "--preset", "test", "--dry-from", os.path.join(d, "dry"),
-                        "--stop-after", "0", "--out", run_dir])
+    r = subprocess.run([yade, "-n", "-x", script, "--preset", "test"] + list(sets)
+                       + ["--dry-from", os.path.join(d, "dry"), "--stop-after", "0", "--out", run_dir])
     if r.returncode != 0:
         raise SystemExit("--dry-from the compact dry state failed with exit %d" % r.returncode)
     with open(os.path.join(run_dir, "resumed_stage"), "w") as f:
@@ -245,8 +272,8 @@ if __name__ == "__main__":
     if sys.argv[1] == "run":
         run(*sys.argv[2:5])
     elif sys.argv[1] == "compact":
-        compact(*sys.argv[2:6])
+        compact(*sys.argv[2:])
     elif sys.argv[1] == "deposition":
-        deposition(*sys.argv[2:6])
+        deposition(*sys.argv[2:])
     else:
         compare(*sys.argv[2:4])

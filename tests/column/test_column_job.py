@@ -238,6 +238,18 @@ open(os.path.join(dck, "deposit_0002.bin.gz"), "w").close()
 d = job.deposition_in_progress(dep)
 check(d["scene"] == os.path.join(dck, "deposit_0002.bin.gz") and d["run_params"] == json.loads(json.dumps(params)),
       "a dry stage in progress: its YADE save and its run's parameters")
+write(os.path.join(dck, "deposit.json"), dict(scene="deposit_0003.bin.gz", state="deposit_0003.npz", run_params=params,
+                                              ids=[1, 2], dry=[], in_dry=dict(index=0, t0=0.0, counts=[], checks=[]),
+                                              wall=1.0, cpu=1.0))
+refused(lambda: job.deposition_in_progress(dep), "deposit_0003.npz, which are missing",
+        "deposit.json naming a missing YADE save and a missing compact copy")
+open(os.path.join(dck, "deposit_0003.npz"), "w").close()
+d = job.deposition_in_progress(dep)
+check(d["scene"] is None and d["state"] == os.path.join(dck, "deposit_0003.npz"),
+      "a carried dry stage in progress (its compact copy only): resumed from the compact copy")
+open(os.path.join(dck, "deposit_0003.bin.gz"), "w").close()
+check(job.deposition_in_progress(dep)["scene"] == os.path.join(dck, "deposit_0003.bin.gz"),
+      "both copies there: YADE's save first")
 with open(os.path.join(dck, "deposit.json"), "w") as f:
     f.write("{\"scene\": ")
 refused(lambda: job.deposition_in_progress(dep), "deposit.json", "a truncated deposit.json")

@@ -12,7 +12,12 @@ needs to go on and to be reported at its end is small:
 ``carry_out`` writes these into a directory (written to a temporary name and renamed); ``carry_in`` makes
 a run directory of them, with every path re-rooted at the new run directory, for --resume.
 
+A run still in its dry stages (a deposition of 10^4 grains runs for hours) has no stage and no analysis yet:
+``carry_out_deposition`` carries its dry stage in progress, checkpoint/deposit.json and the compact copy it
+names (deposit_NNNN.npz); --resume goes on from that copy where YADE's save is not there.
+
 usage: /usr/bin/python3 -m fluidise.carry out RUN_DIR SERIES_JSON CARRY_DIR
+       /usr/bin/python3 -m fluidise.carry out RUN_DIR CARRY_DIR      (a run in its dry stages)
        /usr/bin/python3 -m fluidise.carry in CARRY_DIR RUN_DIR
 """
 import json
@@ -53,6 +58,21 @@ def _write(dest, stage, npz, ref, series):
     shutil.copy2(ref, os.path.join(tmp, "snapshots", os.path.basename(ref)))
     _dump(os.path.join(tmp, PRIOR), series)
     _dump(os.path.join(tmp, "checkpoint", "stage.json"), stage)
+    _replace(tmp, dest)
+
+
+def _write_deposition(dest, dep, npz):
+    """A dry stage in progress in ``dest`` (as _write): checkpoint/deposit.json and the compact copy it names."""
+    tmp = dest.rstrip("/") + ".tmp.%d" % os.getpid()
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(os.path.join(tmp, "checkpoint"))
+    shutil.copy2(npz, os.path.join(tmp, "checkpoint", dep["state"]))
+    _dump(os.path.join(tmp, "checkpoint", "deposit.json"), dep)
+    _replace(tmp, dest)
+
+
+def _replace(tmp, dest):
+    """``tmp`` in the place of ``dest`` (any earlier one removed after the rename)."""
     old = dest.rstrip("/") + ".old.%d" % os.getpid()
     if os.path.exists(dest):
         os.rename(dest, old)
@@ -81,14 +101,42 @@ def carry_out(run_dir, series_path, carry_dir):
     return stage
 
 
+def carry_out_deposition(run_dir, carry_dir):
+    """The carried copy of ``run_dir``, a run in its dry stages, in ``carry_dir``: checkpoint/deposit.json and
+    the compact copy it names (a run whose deposit.json names none: make it with
+    scripts/compact_dry_state.py --deposition). Returns deposit.json's record."""
+    ck = os.path.join(run_dir, "checkpoint")
+    if any(os.path.exists(os.path.join(ck, n)) for n in ("stage.json", "dry.json")):
+        raise CarryError("%s: the run is past its dry stages (it has %s): carry it with its analysis (out RUN_DIR "
+                         "SERIES_JSON CARRY_DIR)" % (ck, "stage.json" if os.path.exists(os.path.join(ck, "stage.json"))
+                                                     else "dry.json"))
+    dep = _load(os.path.join(ck, "deposit.json"))
+    npz = os.path.join(ck, dep.get("state") or "")
+    if not dep.get("state") or not os.path.exists(npz):
+        raise CarryError("%s: deposit.json names no compact copy that is there (%r): make it with "
+                         "scripts/compact_dry_state.py --deposition %s" % (ck, dep.get("state"), run_dir))
+    _write_deposition(carry_dir, dep, npz)
+    return dep
+
+
 def carry_in(carry_dir, run_dir):
     """A run directory ``run_dir`` (new, or empty) from the carried copy in ``carry_dir``: its
     files, with the snapshot paths of stage.json and of prior_series.json re-rooted at run_dir/snapshots.
-    Returns the number of completed stages."""
-    stage = _load(os.path.join(carry_dir, "checkpoint", "stage.json"))
-    series = _load(os.path.join(carry_dir, PRIOR))
+    Returns the number of completed stages (-1 for a run carried in its dry stages)."""
     if os.path.exists(run_dir) and os.listdir(run_dir):
         raise CarryError("%s is not empty: resume the run it holds, or remove it first" % run_dir)
+    if not os.path.exists(os.path.join(carry_dir, "checkpoint", "stage.json")) \
+            and os.path.exists(os.path.join(carry_dir, "checkpoint", "deposit.json")):
+        dep = _load(os.path.join(carry_dir, "checkpoint", "deposit.json"))
+        npz = os.path.join(carry_dir, "checkpoint", dep.get("state") or "")
+        if not dep.get("state") or not os.path.exists(npz):
+            raise CarryError("%s: deposit.json names no compact copy that is there (%r)" % (carry_dir, dep.get("state")))
+        if os.path.exists(run_dir):
+            os.rmdir(run_dir)
+        _write_deposition(run_dir, dep, npz)
+        return -1
+    stage = _load(os.path.join(carry_dir, "checkpoint", "stage.json"))
+    series = _load(os.path.join(carry_dir, PRIOR))
     moved = {s: os.path.join(os.path.abspath(run_dir), "snapshots", os.path.basename(s)) for s in stage["snapshots"]}
     stage["snapshots"] = [moved[s] for s in stage["snapshots"]]
     for s in series.get("snapshots", []):
@@ -111,10 +159,15 @@ def main(argv):
             print("[carry] %s: stage %d (%s) carried to %s" % (argv[1], st["completed"], st["rows"][-1]["stage"],
                                                                argv[3]), file=sys.stderr)
             return 0
+        if len(argv) == 3 and argv[0] == "out":
+            dep = carry_out_deposition(*argv[1:])
+            print("[carry] %s: its %s in progress (%d checks) carried to %s"
+                  % (argv[1], dep["in_dry"]["stage"], len(dep["in_dry"]["checks"]), argv[2]), file=sys.stderr)
+            return 0
         if len(argv) == 3 and argv[0] == "in":
             k = carry_in(*argv[1:])
-            print("[carry] %s: a run after stage %d, from %s (resume it with --resume)" % (argv[2], k, argv[1]),
-                  file=sys.stderr)
+            print("[carry] %s: a run %s, from %s (resume it with --resume)"
+                  % (argv[2], "in its dry stages" if k < 0 else "after stage %d" % k, argv[1]), file=sys.stderr)
             return 0
     except CarryError as e:
         print("[carry] error: %s" % e, file=sys.stderr)

@@ -425,8 +425,9 @@ def resumable_from_dry(run_dir):
 
 
 def deposition_in_progress(run_dir):
-    """The record of a run killed during its dry stages (checkpoint/deposit.json, naming its YADE save), when
-    it has neither a dry state nor a completed checkpoint; else None."""
+    """The record of a run killed during its dry stages (checkpoint/deposit.json, naming its YADE save and
+    its compact copy), when it has neither a dry state nor a completed checkpoint; else None. "scene" is the
+    YADE save's path, or None where only the compact copy ("state") is there (a carried run)."""
     ck = os.path.join(run_dir, "checkpoint")
     if any(os.path.exists(os.path.join(ck, n)) for n in ("meta.json", "stage.json", "dry.json")):
         return None
@@ -440,11 +441,16 @@ def deposition_in_progress(run_dir):
         if missing:
             raise KeyError(", ".join(missing))
         j["scene"] = os.path.join(ck, j["scene"])
+        j["state"] = os.path.join(ck, j["state"]) if j.get("state") else None
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise ColumnError("--resume %s: %s is not a dry stage in progress of this version (%s); start it again"
                           % (run_dir, path, e))
     if not os.path.exists(j["scene"]):
-        raise ColumnError("--resume %s: %s names %s, which is missing; start it again" % (run_dir, path, j["scene"]))
+        if j["state"] is None or not os.path.exists(j["state"]):
+            raise ColumnError("--resume %s: %s names %s%s, which %s missing; start it again"
+                              % (run_dir, path, j["scene"], " and " + j["state"] if j["state"] else "",
+                                 "are" if j["state"] else "is"))
+        j["scene"] = None  # the compact copy will do
     return j
 
 

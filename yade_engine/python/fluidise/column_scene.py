@@ -368,39 +368,59 @@ class ColumnScene:
         self.drop_deposition(st)
 
     def save_deposition(self, st, in_dry, wall, cpu):
-        """A dry stage in progress: YADE's save (checkpoint/deposit_NNNN.bin.gz, named by a save counter), then
-        checkpoint/deposit.json naming it, the commit point (the run's parameters, the grains' ids, the dry
+        """A dry stage in progress: YADE's save (checkpoint/deposit_NNNN.bin.gz, named by a save counter) and
+        its compact copy (deposit_NNNN.npz, fluidise.yade.save_state: what a carried run takes along), then
+        checkpoint/deposit.json naming them, the commit point (the run's parameters, the grains' ids, the dry
         stages done, the one in progress: its index, start time and checks; the wall and CPU time so far)."""
         ck = os.path.join(st.out, "checkpoint")
         os.makedirs(ck, exist_ok=True)
         self._deposit_saves += 1
         name = "deposit_%04d.bin.gz" % self._deposit_saves
+        state = "deposit_%04d.npz" % self._deposit_saves
         self.O.save(os.path.join(ck, "deposit.tmp.bin.gz"))
         os.replace(os.path.join(ck, "deposit.tmp.bin.gz"), os.path.join(ck, name))
-        write_json(os.path.join(ck, "deposit.json"), dict(scene=name, saves=self._deposit_saves, run_params=st.params,
-                                                          ids=st.ids, dry=st.dry, in_dry=in_dry, wall=wall, cpu=cpu))
-        self.drop_deposition(st, keep=name)
+        fy.save_state(self.O, st.ids, os.path.join(ck, state))
+        write_json(os.path.join(ck, "deposit.json"), dict(scene=name, state=state, saves=self._deposit_saves,
+                                                          run_params=st.params, ids=st.ids, dry=st.dry, in_dry=in_dry,
+                                                          wall=wall, cpu=cpu))
+        self.drop_deposition(st, keep=(name, state))
         print("[column] %s in progress checkpointed (%d checks, t = %.4g s)"
               % (in_dry["stage"], len(in_dry["checks"]), self.O.time), file=sys.stderr, flush=True)
 
-    def drop_deposition(self, st, keep=None):
-        """The dry stages' checkpoint files but ``keep`` (all of them, deposit.json first, once the dry state
-        is saved)."""
+    def drop_deposition(self, st, keep=()):
+        """The dry stages' checkpoint files but those named in ``keep`` (all of them, deposit.json first, once
+        the dry state is saved)."""
         ck = os.path.join(st.out, "checkpoint")
-        if keep is None and os.path.exists(os.path.join(ck, "deposit.json")):
+        if not keep and os.path.exists(os.path.join(ck, "deposit.json")):
             os.remove(os.path.join(ck, "deposit.json"))
         for name in os.listdir(ck) if os.path.isdir(ck) else ():
-            if re.fullmatch(r"deposit(_\d+|\.tmp)\.bin\.gz", name) and name != keep:
+            if re.fullmatch(r"deposit(_\d+|\.tmp)\.(bin\.gz|npz|npz\.tmp\.npz)", name) and name not in keep:
                 os.remove(os.path.join(ck, name))
 
     def load_deposition(self, st, dep):
-        """The scene of a dry stage in progress (column_job.deposition_in_progress) and the run's record of it."""
-        self.O.load(dep["scene"])
-        self.engines(st.params, st.params["damping"], dry_gravity(st.params))
+        """The scene of a dry stage in progress (column_job.deposition_in_progress) and the run's record of it:
+        YADE's save, or without it (a carried run) the column rebuilt around the compact copy's grains and
+        contacts, with the friction of the stage in progress."""
+        p = st.params
+        if dep["scene"] is not None:
+            self.O.load(dep["scene"])
+            self.engines(p, p["damping"], dry_gravity(p))
+        else:
+            try:
+                state = fy.load_state(dep["state"])
+                self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
+                if dep["in_dry"]["index"] == 1:  # the friction stage: its friction is set (new contacts get it)
+                    fy.set_friction(self.O, dep["ids"], p["mu"], p["mu_wall"])
+                fy.restore_contacts(self.O, state)
+            except ValueError as e:
+                raise ColumnError("--resume: %s" % e)
+            if list(state["ids"]) != list(dep["ids"]):
+                raise ColumnError("--resume: %s holds other grains than its deposit.json" % dep["state"])
         st.ids, st.dry = dep["ids"], dep["dry"]
         self._deposit_saves = dep.get("saves", 0)
-        print("[column] resumed %s in its %s after %d checks at t = %.4g s"
-              % (st.out, dep["in_dry"]["stage"], len(dep["in_dry"]["checks"]), self.O.time), file=sys.stderr)
+        print("[column] resumed %s in its %s after %d checks at t = %.4g s%s"
+              % (st.out, dep["in_dry"]["stage"], len(dep["in_dry"]["checks"]), self.O.time,
+                 "" if dep["scene"] else " (from its compact copy)"), file=sys.stderr)
 
     def refriction(self, st, dry, prog):
         """The friction stage of a loaded dry state done again with this run's mu / mu_wall (--dry-from a
@@ -449,9 +469,6 @@ class ColumnScene:
     def load_dry_state(self, st, dry):
         p = st.params
         if dry["scene"].endswith(".npz"):  # the compact state: the column rebuilt around the saved grains
-            if periodic_sides(p):
-                raise ColumnError("--dry-from %s: a compact state cannot restore the contacts across a periodic "
-                                  "cell's sides (lateral = 'periodic'): it needs the run's dry.bin.gz" % dry["scene"])
             try:
                 state = fy.load_state(dry["scene"])
                 self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
@@ -545,10 +562,6 @@ class ColumnScene:
         the saved grains and contacts (the walls, then the top sieve where saturate() put it, so every body
         gets its saved id), the wet engines, and the fluid re-made by spin_up()."""
         p = st.params
-        if periodic_sides(p):
-            raise ColumnError("--resume: %s is a compact state, which cannot restore the contacts across a periodic "
-                              "cell's sides (lateral = 'periodic'): it needs the full checkpoint (checkpoint/scene_*.bin.gz)"
-                              % state_path)
         try:
             state = fy.load_state(state_path)
             self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))

@@ -385,7 +385,8 @@ def save_state(O, ids, path):
     coefficient, and the law's last stiffnesses (the DEM step reads them) and normal force (what a reader of
     the contacts sees before the next step); the shear displacements kept for YADE's energy bookkeeping are
     not saved (they do not enter the forces: a restored test column gives the loaded one's hydrostatic stage
-    bit for bit without them); and the scene's time, step count and DEM step. About 140 B per grain and 80 B
+    bit for bit without them); and the scene's time, step count and DEM step. In a periodic cell, also the
+    cell's size and the image each contact touches (cell_dist). About 140 B per grain and 80 B
     per contact, a quarter of YADE's O.save, and readable without YADE. :func:`restore_contacts` rebuilds the
     contacts."""
     bodies = [O.bodies[i] for i in ids]
@@ -399,7 +400,8 @@ def save_state(O, ids, path):
                   velocity=np.array([tuple(b.state.vel) for b in bodies]).reshape(-1, 3),
                   angular_velocity=np.array([tuple(b.state.angVel) for b in bodies]).reshape(-1, 3),
                   orientation=np.array(ori).reshape(-1, 4),
-                  time=np.float64(O.time), iter=np.int64(O.iter), dt=np.float64(O.dt))
+                  time=np.float64(O.time), iter=np.int64(O.iter), dt=np.float64(O.dt),
+                  cell_size=np.array(tuple(O.cell.size) if O.periodic else (0.0, 0.0, 0.0)))
     arrays.update(contact_memory(O))
     tmp = path + ".tmp.npz"
     np.savez_compressed(tmp, **arrays)
@@ -408,12 +410,19 @@ def save_state(O, ids, path):
 
 def contact_memory(O):
     """The real contacts of the scene ``O`` with what the Hertz-Mindlin law remembers of them (arrays:
-    contact_ids, shear_elastic, friction, stiffness (kn, ks), normal_force; see :func:`save_state`)."""
-    pairs, shear, mu, k, fn = [], [], [], [], []
+    contact_ids, shear_elastic, friction, stiffness (kn, ks), normal_force; see :func:`save_state`) and, for
+    a periodic cell, which image of its second body each one touches (cell_dist: YADE's Interaction.cellDist,
+    the second body's shift in cell sizes; zeros without a periodic cell), and the contact normal of the
+    law's last step (normal: the step after a restore turns the shear force from it to the new normal, as
+    the unbroken run does; a contact made afresh would have the new normal and skip that turn)."""
+    pairs, shear, mu, k, fn, cell, normal = [], [], [], [], [], [], []
     for it in O.interactions:
         if it.isReal:
             ph = it.phys
             pairs.append((it.id1, it.id2))
+            c, n = it.cellDist, it.geom.normal
+            cell.append((c[0], c[1], c[2]))
+            normal.append((n[0], n[1], n[2]))
             e, f = ph.shearElastic, ph.normalForce
             shear.append((e[0], e[1], e[2]))
             fn.append((f[0], f[1], f[2]))
@@ -421,20 +430,25 @@ def contact_memory(O):
             mu.append(ph.tangensOfFrictionAngle)
     return dict(contact_ids=np.array(pairs, dtype=np.int32).reshape(-1, 2),
                 shear_elastic=np.array(shear).reshape(-1, 3), friction=np.array(mu),
-                stiffness=np.array(k).reshape(-1, 2), normal_force=np.array(fn).reshape(-1, 3))
+                stiffness=np.array(k).reshape(-1, 2), normal_force=np.array(fn).reshape(-1, 3),
+                cell_dist=np.array(cell, dtype=np.int32).reshape(-1, 3), normal=np.array(normal).reshape(-1, 3))
 
 
 def remembered_contacts(memory):
     """(id1, id2, remember) for every contact of :func:`contact_memory`'s arrays: ``remember(interaction)``
-    gives a freshly created contact its saved memory."""
-    for (a, b), e, mu, k, fn in zip(memory["contact_ids"].tolist(), memory["shear_elastic"].tolist(),
-                                    memory["friction"].tolist(), memory["stiffness"].tolist(),
-                                    memory["normal_force"].tolist()):
-        def remember(it, e=e, mu=mu, k=k, fn=fn):
+    gives a freshly created contact its saved memory (and its saved normal, where the arrays have one:
+    states saved before normals were saved lack it)."""
+    normals = memory["normal"].tolist() if memory.get("normal") is not None else [None] * len(memory["friction"])
+    for (a, b), e, mu, k, fn, n in zip(memory["contact_ids"].tolist(), memory["shear_elastic"].tolist(),
+                                       memory["friction"].tolist(), memory["stiffness"].tolist(),
+                                       memory["normal_force"].tolist(), normals):
+        def remember(it, e=e, mu=mu, k=k, fn=fn, n=n):
             ph = it.phys
             ph.shearElastic = ph.shearForce = tuple(e)
             ph.tangensOfFrictionAngle = mu
             ph.kn, ph.ks, ph.normalForce = k[0], k[1], tuple(fn)  # the law's last values (the DEM step reads them)
+            if n is not None:
+                it.geom.normal = tuple(n)
         yield int(a), int(b), remember
 
 
@@ -447,7 +461,13 @@ def load_state(path):
             missing = [k for k in keys if k not in f.files]
             if missing:
                 raise ValueError("%s: not a DEM state (no %s)" % (path, ", ".join(missing)))
-            return {k: f[k] for k in keys}
+            state = {k: f[k] for k in keys}
+            # states saved without a periodic cell's record: no cell
+            state["cell_size"] = f["cell_size"] if "cell_size" in f.files else np.zeros(3)
+            state["cell_dist"] = (f["cell_dist"] if "cell_dist" in f.files
+                                  else np.zeros((len(state["friction"]), 3), dtype=np.int32))
+            state["normal"] = f["normal"] if "normal" in f.files else None
+            return state
     except (OSError, EOFError) as e:
         raise ValueError("%s: cannot read the DEM state (%s)" % (path, e))
 
@@ -479,8 +499,11 @@ def restore_contacts(O, state):
     contacts: each is created with YADE's own functors (``utils.createInteraction``: geometry from the
     positions, Hertz-Mindlin parameters from the materials) and gets its saved elastic shear force, friction
     coefficient, stiffnesses and normal force back; the scene gets the saved time, step count and DEM step.
-    Raises ValueError if a saved contact cannot be made (its bodies do not touch)."""
+    Raises ValueError if a saved contact cannot be made (its bodies do not touch).
+    In a periodic cell (``O.periodic``) see :func:`_restore_periodic_contacts`."""
     from yade import utils
+    if O.periodic:
+        return _restore_periodic_contacts(O, state)
     # the scene's time and step count first: Scene.updateAttrs (they are read-only otherwise) clears the
     # interactions
     O._sceneObj.updateAttrs(dict(time=float(state["time"]), iter=int(state["iter"])))
@@ -490,6 +513,50 @@ def restore_contacts(O, state):
             remember(utils.createInteraction(a, b))
         except RuntimeError as err:
             raise ValueError("contact %d-%d of the saved state: %s" % (a, b, err))
+
+
+def _restore_periodic_contacts(O, state):
+    """:func:`restore_contacts` in a periodic cell. YADE's explicit contact creation picks the image of the
+    second body by its centre, which for a floor tile (a facet wider than a grain) is not always the image
+    the grain touches, so here the scene's own engines make the contacts: one step of 1e-30 s (the collider
+    finds every pair that touches, with its image; nothing moves: a position of 1e-4 m changes by less
+    than a unit in the last place for speeds below 1e10 m/s, nor does a time above 1e-14 s; a step of
+    exactly 0 gives NaN positions in YADE's periodic cell), after which each saved contact gets its memory
+    back. The step count is set one lower first, so that
+    this step brings it to the saved one. A saved contact that is not made has separated in the saved
+    step's motion (the law would drop it at the next step without a force); for two spheres that is
+    checked. ValueError if the cell's size is not the saved one, if a saved contact touches another image,
+    or if two spheres of a saved contact overlap and their contact is not made."""
+    from yade.minieigenHP import Vector3
+    size = tuple(float(x) for x in state["cell_size"])
+    if not any(size):
+        raise ValueError("the saved state has no periodic cell (saved without one, or before cells were saved)")
+    here = tuple(O.cell.size)
+    if max(abs(a - b) for a, b in zip(size, here)) > 1e-12 * max(size):
+        raise ValueError("the saved state's periodic cell is %s m, the scene's %s m" % (size, here))
+    O._sceneObj.updateAttrs(dict(time=float(state["time"]), iter=int(state["iter"]) - 1))
+    O.dt = 1e-30
+    O.step()
+    O.dt = float(state["dt"])
+    made = {}
+    for it in O.interactions:
+        if it.isReal:
+            made[(it.id1, it.id2)] = it
+    for (a, b, remember), cell in zip(remembered_contacts(state), state["cell_dist"].tolist()):
+        it = made.get((a, b))
+        if it is None:
+            b1, b2 = O.bodies[a], O.bodies[b]
+            if type(b1.shape).__name__ == "Sphere" and type(b2.shape).__name__ == "Sphere":
+                gap = (b2.state.pos + Vector3(*[c * l for c, l in zip(cell, size)]) - b1.state.pos).norm() \
+                    - b1.shape.radius - b2.shape.radius
+                if gap < 0:
+                    raise ValueError("contact %d-%d of the saved state is not made here, though its spheres overlap "
+                                     "by %.3g m" % (a, b, -gap))
+            continue
+        if tuple(it.cellDist) != tuple(cell):
+            raise ValueError("contact %d-%d of the saved state touches image %s of its second body, here %s"
+                             % (a, b, tuple(cell), tuple(it.cellDist)))
+        remember(it)
 
 
 def rebuild_in_id_order(O):

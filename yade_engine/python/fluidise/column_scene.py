@@ -696,10 +696,9 @@ class ColumnScene:
                 print("[column] stage %d in progress checkpointed (%d LBM steps done)" % (k, progress["done"]),
                       file=sys.stderr, flush=True)
             resumed = st.in_stage if st.in_stage and st.in_stage["stage"] == k else None
-            if resumed is None and self.mpi is None and not periodic_sides(st.params):  # bodies and contacts in id order in memory: faster DEM steps (README;
+            if resumed is None and self.mpi is None:  # bodies and contacts in id order in memory: faster DEM steps (README;
                 # not where a stage in progress resumes: the fresh contact geometry of a moving bed would differ by more
-                # than round-off from the unbroken run, measured 2e-12 m and 1e-7 of the contact forces in the test column;
-                # not in a periodic cell, whose contacts across the sides a re-made contact cannot keep)
+                # than round-off from the unbroken run, measured 2e-12 m and 1e-7 of the contact forces in the test column)
                 t_re = time.time()
                 n_re = eng.rebuild_in_id_order()
                 print("[column] stage %d: bodies and %d contacts re-made in id order (%.1f s)" % (k, n_re, time.time() - t_re),

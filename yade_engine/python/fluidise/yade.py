@@ -519,10 +519,9 @@ def _restore_periodic_contacts(O, state):
     """:func:`restore_contacts` in a periodic cell. YADE's explicit contact creation picks the image of the
     second body by its centre, which for a floor tile (a facet wider than a grain) is not always the image
     the grain touches, so here the scene's own engines make the contacts: one step of 1e-30 s (the collider
-    finds every pair that touches, with its image; nothing moves: a position of 1e-4 m changes by less
-    than a unit in the last place for speeds below 1e10 m/s, nor does a time above 1e-14 s; a step of
-    exactly 0 gives NaN positions in YADE's periodic cell), after which each saved contact gets its memory
-    back. The step count is set one lower first, so that
+    finds every pair that touches, with its image; a time above 1e-14 s does not change; a step of exactly
+    0 gives NaN positions in YADE's periodic cell), after which every body gets its position, velocity,
+    angular velocity and orientation of before the step back and each saved contact its memory. The step count is set one lower first, so that
     this step brings it to the saved one. A saved contact that is not made has separated in the saved
     step's motion (the law would drop it at the next step without a force); for two spheres that is
     checked. ValueError if the cell's size is not the saved one, if a saved contact touches another image,
@@ -535,9 +534,16 @@ def _restore_periodic_contacts(O, state):
     if max(abs(a - b) for a, b in zip(size, here)) > 1e-12 * max(size):
         raise ValueError("the saved state's periodic cell is %s m, the scene's %s m" % (size, here))
     O._sceneObj.updateAttrs(dict(time=float(state["time"]), iter=int(state["iter"]) - 1))
+    engines = O.engines  # the DEM's own engines only (not a coupling's, which would exchange with the fluid)
+    O.engines = [e for e in engines if type(e).__name__ in ("ForceResetter", "InsertionSortCollider", "InteractionLoop",
+                                                             "NewtonIntegrator")]
+    motion = [(b.state.pos, b.state.vel, b.state.angVel, b.state.ori) for b in O.bodies]
     O.dt = 1e-30
     O.step()
+    O.engines = engines
     O.dt = float(state["dt"])
+    for b, (x, v, w, q) in zip(O.bodies, motion):  # as they were, to the last bit (the step renormalises
+        b.state.pos, b.state.vel, b.state.angVel, b.state.ori = x, v, w, q  # the orientations)
     made = {}
     for it in O.interactions:
         if it.isReal:
@@ -560,15 +566,17 @@ def _restore_periodic_contacts(O, state):
 
 
 def rebuild_in_id_order(O):
-    """Re-create every body (spheres and walls) and every real contact of the scene ``O`` in id order,
+    """Re-create every body (spheres, walls and facets) and every real contact of the scene ``O`` in id order,
     keeping ids, materials, masses, inertias, motion, the contacts' Hertz-Mindlin memory (as
     :func:`restore_contacts`), the time, step count and DEM step; the collider re-finds the potential
     contacts. What it changes is where YADE's objects lie in memory: a scene grown by a deposition (or
     loaded with O.load) has its contacts in the order they were made, scattered over memory, and a 17,607-grain
     bed, whose ~100 MB of bodies and contacts do not fit in cache, steps 1.45-1.9x faster re-made in id order
-    (measured on the reference run's dry state, see the README). The contacts' geometry is made afresh
-    from the positions, as by a restore: the runs it is part of do it at the same points (each stage's start),
-    so it does not break their reproducibility. Returns the number of contacts re-made. ValueError for a scene with other bodies,
+    (measured on the reference run's dry state, see the README). The contacts are re-made as by a restore
+    (their geometry from the positions, with their saved normals and, in a periodic cell, their images), so
+    the steps after it differ from those without it by round-off only. Facets (a periodic cell's floor
+    tiles) are re-made from their corners with an unrotated frame, as fluidise's scenes make them.
+    Returns the number of contacts re-made. ValueError for a scene with other bodies, a rotated facet,
     holes in its ids or clumps."""
     from yade import utils
     kept = []
@@ -576,11 +584,19 @@ def rebuild_in_id_order(O):
         if b is None or b.id != i:
             raise ValueError("rebuild_in_id_order: body %d is missing (the ids must run 0..n-1)" % i)
         kind = type(b.shape).__name__
-        if kind not in ("Sphere", "Wall") or b.isClump or b.isClumpMember:
-            raise ValueError("rebuild_in_id_order: body %d is a %s%s (spheres and walls only)"
+        if kind not in ("Sphere", "Wall", "Facet") or b.isClump or b.isClumpMember:
+            raise ValueError("rebuild_in_id_order: body %d is a %s%s (spheres, walls and facets only)"
                              % (i, kind, " in a clump" if b.isClumpMember else ""))
         st = b.state
-        kept.append((kind, b.material, tuple(st.pos), b.shape.radius if kind == "Sphere" else (b.shape.axis, b.shape.sense),
+        if kind == "Sphere":
+            shape = b.shape.radius
+        elif kind == "Wall":
+            shape = (b.shape.axis, b.shape.sense)
+        else:
+            if tuple(st.ori) != (0.0, 0.0, 0.0, 1.0):
+                raise ValueError("rebuild_in_id_order: facet %d is rotated (orientation %s)" % (i, tuple(st.ori)))
+            shape = [tuple(st.pos + v) for v in b.shape.vertices]
+        kept.append((kind, b.material, tuple(st.pos), shape,
                      dict(vel=tuple(st.vel), angVel=tuple(st.angVel), ori=st.ori, mass=st.mass, inertia=tuple(st.inertia),
                           blockedDOFs=st.blockedDOFs), b.dynamic, b.mask))
     memory = contact_memory(O)
@@ -590,14 +606,21 @@ def rebuild_in_id_order(O):
     O.interactions.clear()
     O.bodies.clear()
     for i, (kind, mat, pos, shape, state, dynamic, mask) in enumerate(kept):
-        b = (utils.sphere(pos, shape, material=mat) if kind == "Sphere"
-             else utils.wall(pos, axis=shape[0], sense=shape[1], material=mat))
+        if kind == "Sphere":
+            b = utils.sphere(pos, shape, material=mat)
+        elif kind == "Wall":
+            b = utils.wall(pos, axis=shape[0], sense=shape[1], material=mat)
+        else:
+            b = utils.facet(shape, material=mat, fixed=not dynamic)
+            if max(abs(a - c) for a, c in zip(tuple(b.state.pos), pos)) > 1e-9 * max(abs(x) for v in shape for x in v):
+                raise ValueError("rebuild_in_id_order: facet %d re-made at %s, not at %s" % (i, tuple(b.state.pos), pos))
         for key, value in state.items():
             setattr(b.state, key, value)
         b.dynamic, b.mask = dynamic, mask
         if O.bodies.append(b) != i:
             raise ValueError("rebuild_in_id_order: body %d got another id" % i)
-    restore_contacts(O, dict(memory, time=time_, iter=iter_, dt=dt))
+    restore_contacts(O, dict(memory, time=time_, iter=iter_, dt=dt,
+                             cell_size=np.array(tuple(O.cell.size) if O.periodic else (0.0, 0.0, 0.0))))
     return len(memory["friction"])
 
 

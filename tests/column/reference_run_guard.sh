@@ -3,7 +3,7 @@
 # scripts/reference_run.sh refuses to start a run when build/python's copy of the package differs from
 # yade_engine/python (old code beside the new script): exit 2, a message
 # naming both, nothing of the run written; with the same package it goes on, and a run killed in its
-# deposition is resumed, not started again. Run on a scratch tree holding a copy of the script, so that no
+# deposition is resumed, not started again, and carried as its compact copy. Run on a scratch tree holding a copy of the script, so that no
 # real run can start; bad options are refused the same way.
 # usage: bash tests/column/reference_run_guard.sh SOURCE_DIR SCRATCH_DIR
 set -u
@@ -50,6 +50,29 @@ if [ $rc -eq 0 ] || [ ! -f "$tmp/killed/checkpoint/deposit.json" ]; then
   echo "FAIL killed in the deposition: exit $rc, OUT: $(cd "$tmp/killed" 2>/dev/null && find . | sort | tr '\n' ' ')"; fail=1
 else
   echo "ok   killed in the deposition: resumed, its directory kept (exit $rc without a column script)"
+fi
+# --carry of a run in its dry stages carries its deposit.json and the compact copy it names, not YADE's
+# save; without OUT, the run is made from that carried copy and resumed (which fails here, as above)
+cp "$src/yade_engine/python/fluidise/carry.py" "$tmp/build/python/fluidise/"
+cp "$src/yade_engine/python/fluidise/carry.py" "$tmp/yade_engine/python/fluidise/"
+cat > "$tmp/killed/checkpoint/deposit.json" <<'JSON'
+{"scene": "deposit_0002.bin.gz", "state": "deposit_0002.npz", "in_dry": {"index": 0, "stage": "deposition", "checks": [[2000, 0.5, 10, 1e-6]]}}
+JSON
+echo npz > "$tmp/killed/checkpoint/deposit_0002.npz"
+echo save > "$tmp/killed/checkpoint/deposit_0002.bin.gz"
+err="$(bash "$tmp/scripts/reference_run.sh" --carry "$tmp/killed" "$tmp/killed-docs" 2>&1)"; rc=$?
+carried="$(cd "$tmp/killed-docs/carry" 2>/dev/null && find . -type f | sort | tr '\n' ' ')"
+if [ $rc -ne 0 ] || [ "$carried" != "./checkpoint/deposit.json ./checkpoint/deposit_0002.npz " ]; then
+  echo "FAIL --carry in the deposition: exit $rc, $err; carried: $carried"; fail=1
+else
+  echo "ok   --carry in the deposition: $carried($err)"
+fi
+err="$(bash "$tmp/scripts/reference_run.sh" "$tmp/carried-in" "$tmp/killed-docs" 2>&1)"; rc=$?
+made="$(cd "$tmp/carried-in" 2>/dev/null && find . -type f | sort | tr '\n' ' ')"
+if [ $rc -eq 0 ] || [ "$made" != "./checkpoint/deposit.json ./checkpoint/deposit_0002.npz " ]; then
+  echo "FAIL a run carried in its deposition, without OUT: exit $rc, OUT: $made; $err"; fail=1
+else
+  echo "ok   a run carried in its deposition, without OUT: made from the carried copy ($made), resumed (exit $rc without a column script)"
 fi
 for args in "--bogus" "--set" "--checkpoint-every" "--stages"; do
   err="$(bash "$tmp/scripts/reference_run.sh" $args 2>&1)"; rc=$?

@@ -521,8 +521,8 @@ def _restore_periodic_contacts(O, state):
     the grain touches, so here the scene's own engines make the contacts: one step of 1e-30 s (the collider
     finds every pair that touches, with its image; a time above 1e-14 s does not change; a step of exactly
     0 gives NaN positions in YADE's periodic cell), after which every body gets its position, velocity,
-    angular velocity and orientation of before the step back and each saved contact its memory. The step count is set one lower first, so that
-    this step brings it to the saved one. A saved contact that is not made has separated in the saved
+    angular velocity and orientation of before the step back and each saved contact its memory. The step
+    count is set one lower first, so that this step brings it to the saved one. A saved contact that is not made has separated in the saved
     step's motion (the law would drop it at the next step without a force); for two spheres that is
     checked. ValueError if the cell's size is not the saved one, if a saved contact touches another image,
     or if two spheres of a saved contact overlap and their contact is not made."""

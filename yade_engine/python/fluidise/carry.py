@@ -123,20 +123,24 @@ def carry_in(carry_dir, run_dir):
     """A run directory ``run_dir`` (new, or empty) from the carried copy in ``carry_dir``: its
     files, with the snapshot paths of stage.json and of prior_series.json re-rooted at run_dir/snapshots.
     Returns the number of completed stages (-1 for a run carried in its dry stages)."""
-    if os.path.exists(run_dir) and os.listdir(run_dir):
-        raise CarryError("%s is not empty: resume the run it holds, or remove it first" % run_dir)
+    def empty_run_dir():
+        if os.path.exists(run_dir) and os.listdir(run_dir):
+            raise CarryError("%s is not empty: resume the run it holds, or remove it first" % run_dir)
+
     if not os.path.exists(os.path.join(carry_dir, "checkpoint", "stage.json")) \
             and os.path.exists(os.path.join(carry_dir, "checkpoint", "deposit.json")):
         dep = _load(os.path.join(carry_dir, "checkpoint", "deposit.json"))
         npz = os.path.join(carry_dir, "checkpoint", dep.get("state") or "")
         if not dep.get("state") or not os.path.exists(npz):
             raise CarryError("%s: deposit.json names no compact copy that is there (%r)" % (carry_dir, dep.get("state")))
+        empty_run_dir()
         if os.path.exists(run_dir):
             os.rmdir(run_dir)
         _write_deposition(run_dir, dep, npz)
         return -1
     stage = _load(os.path.join(carry_dir, "checkpoint", "stage.json"))
     series = _load(os.path.join(carry_dir, PRIOR))
+    empty_run_dir()
     moved = {s: os.path.join(os.path.abspath(run_dir), "snapshots", os.path.basename(s)) for s in stage["snapshots"]}
     stage["snapshots"] = [moved[s] for s in stage["snapshots"]]
     for s in series.get("snapshots", []):

@@ -101,6 +101,15 @@ def carry_out(run_dir, series_path, carry_dir):
     return stage
 
 
+def _deposition(ck, hint=""):
+    """(deposit.json's record, the path of the compact copy it names) in the checkpoint folder ``ck``."""
+    dep = _load(os.path.join(ck, "deposit.json"))
+    npz = os.path.join(ck, dep.get("state") or "")
+    if not dep.get("state") or not os.path.exists(npz):
+        raise CarryError("%s: deposit.json names no compact copy that is there (%r)%s" % (ck, dep.get("state"), hint))
+    return dep, npz
+
+
 def carry_out_deposition(run_dir, carry_dir):
     """The carried copy of ``run_dir``, a run in its dry stages, in ``carry_dir``: checkpoint/deposit.json and
     the compact copy it names (a run whose deposit.json names none: make it with
@@ -110,11 +119,7 @@ def carry_out_deposition(run_dir, carry_dir):
         raise CarryError("%s: the run is past its dry stages (it has %s): carry it with its analysis (out RUN_DIR "
                          "SERIES_JSON CARRY_DIR)" % (ck, "stage.json" if os.path.exists(os.path.join(ck, "stage.json"))
                                                      else "dry.json"))
-    dep = _load(os.path.join(ck, "deposit.json"))
-    npz = os.path.join(ck, dep.get("state") or "")
-    if not dep.get("state") or not os.path.exists(npz):
-        raise CarryError("%s: deposit.json names no compact copy that is there (%r): make it with "
-                         "scripts/compact_dry_state.py --deposition %s" % (ck, dep.get("state"), run_dir))
+    dep, npz = _deposition(ck, ": make it with scripts/compact_dry_state.py --deposition %s" % run_dir)
     _write_deposition(carry_dir, dep, npz)
     return dep
 
@@ -129,10 +134,7 @@ def carry_in(carry_dir, run_dir):
 
     if not os.path.exists(os.path.join(carry_dir, "checkpoint", "stage.json")) \
             and os.path.exists(os.path.join(carry_dir, "checkpoint", "deposit.json")):
-        dep = _load(os.path.join(carry_dir, "checkpoint", "deposit.json"))
-        npz = os.path.join(carry_dir, "checkpoint", dep.get("state") or "")
-        if not dep.get("state") or not os.path.exists(npz):
-            raise CarryError("%s: deposit.json names no compact copy that is there (%r)" % (carry_dir, dep.get("state")))
+        dep, npz = _deposition(os.path.join(carry_dir, "checkpoint"))
         empty_run_dir()
         if os.path.exists(run_dir):
             os.rmdir(run_dir)

@@ -405,17 +405,9 @@ class ColumnScene:
         if dep["scene"] is not None:
             self.O.load(dep["scene"])
             self.engines(p, p["damping"], dry_gravity(p))
-        else:
-            try:
-                state = fy.load_state(dep["state"])
-                self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
-                if dep["in_dry"]["index"] == 1:  # the friction stage: its friction is set (new contacts get it)
-                    fy.set_friction(self.O, dep["ids"], p["mu"], p["mu_wall"])
-                fy.restore_contacts(self.O, state)
-            except ValueError as e:
-                raise ColumnError("--resume: %s" % e)
-            if list(state["ids"]) != list(dep["ids"]):
-                raise ColumnError("--resume: %s holds other grains than its deposit.json" % dep["state"])
+        else:  # in the friction stage its friction is set (new contacts get it)
+            self.scene_from_compact(st, dep["state"], dep["ids"], "--resume", "its deposit.json",
+                                    frictional=dep["in_dry"]["index"] == 1)
         st.ids, st.dry = dep["ids"], dep["dry"]
         self._deposit_saves = dep.get("saves", 0)
         print("[column] resumed %s in its %s after %d checks at t = %.4g s%s"
@@ -469,15 +461,7 @@ class ColumnScene:
     def load_dry_state(self, st, dry):
         p = st.params
         if dry["scene"].endswith(".npz"):  # the compact state: the column rebuilt around the saved grains
-            try:
-                state = fy.load_state(dry["scene"])
-                self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
-                fy.set_friction(self.O, dry["ids"], p["mu"], p["mu_wall"])
-                fy.restore_contacts(self.O, state)
-            except ValueError as e:
-                raise ColumnError("--dry-from: %s" % e)
-            if list(state["ids"]) != list(dry["ids"]):
-                raise ColumnError("--dry-from: %s holds other grains than its dry.json" % dry["scene"])
+            self.scene_from_compact(st, dry["scene"], dry["ids"], "--dry-from", "its dry.json")
         else:
             self.O.load(dry["scene"])
             fy.strip_subdomains(self.O)  # a dry state of an --mpi run holds yade.mpy's subdomain bodies
@@ -485,6 +469,27 @@ class ColumnScene:
         st.ids, st.dry = dry["ids"], dry["dry"]
         st.wall_dry, st.cpu_dry = dry["wall_dry"], dry["cpu_dry"]
         print("[column] dry state from %s (%d grains)" % (dry["scene"], len(st.ids)), file=sys.stderr)
+
+    def scene_from_compact(self, st, path, ids, option, record, frictional=True, wet=False):
+        """The column rebuilt around the grains and contacts of the compact state ``path``
+        (fluidise.yade.save_state), which must hold the grains ``ids`` that ``record`` names: the grains with
+        their saved ids, the walls (or floor tiles), with ``frictional`` the run's friction mu / mu_wall on
+        the materials (else the deposition's), with ``wet`` the top sieve and the wet engines, then the
+        contacts. ColumnError naming ``option`` and the file for a state that cannot be restored."""
+        p = st.params
+        try:
+            state = fy.load_state(path)
+            self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
+            if frictional:
+                fy.set_friction(self.O, ids, p["mu"], p["mu_wall"])
+            if wet:
+                self.add_sieve(st)
+                self.engines(p, p["damping_wet"])
+            fy.restore_contacts(self.O, state)
+        except ValueError as e:
+            raise ColumnError("%s: %s" % (option, e))
+        if list(state["ids"]) != list(ids):
+            raise ColumnError("%s: %s holds other grains than %s" % (option, path, record))
 
     def add_sieve(self, st):
         """The top sieve above the settled bed (a wall of the walls' material at the geometry's z_sieve; tiled
@@ -561,18 +566,7 @@ class ColumnScene:
         (save_stage_state): the column rebuilt around
         the saved grains and contacts (the walls, then the top sieve where saturate() put it, so every body
         gets its saved id), the wet engines, and the fluid re-made by spin_up()."""
-        p = st.params
-        try:
-            state = fy.load_state(state_path)
-            self.build_scene(st, lambda material: fy.restore_grains(self.O, state, material))
-            fy.set_friction(self.O, st.ids, p["mu"], p["mu_wall"])
-            self.add_sieve(st)
-            self.engines(p, p["damping_wet"])
-            fy.restore_contacts(self.O, state)
-        except ValueError as e:
-            raise ColumnError("--resume: %s" % e)
-        if list(state["ids"]) != list(st.ids):
-            raise ColumnError("--resume: %s holds other grains than the run's metadata" % state_path)
+        self.scene_from_compact(st, state_path, list(st.ids), "--resume", "the run's metadata", wet=True)
         eng = self.make_engine(st, st.dt_dem)
         st.spin_ups.append(self.spin_up(st, eng))
         print("[column] resumed %s after stage %d (%s)%s from its compact state at t = %.4g s"

@@ -26,10 +26,10 @@
 # With --carry it does what --partial does and also keeps in DOCS/carry what the run needs to go on from
 # its last compact state (a completed stage, or a stage in progress past its ramp) on another machine,
 # where OUT is gone (fluidise.carry: that state, the reference snapshot, the analysis of the completed
-# stages; ~13 MB for the reference run; commit it). A run still in its dry stages is carried as its dry
-# stage in progress (deposit.json and its compact copy, ~5 MB; no report: there is no stage yet); stop
-# the run first if its deposit.json names no compact copy (a run started by an older column: the copy is
-# made here from its YADE save). Without a run in OUT, a DOCS/carry is where the run goes on from (before
+# stages, the samples up to that state; ~14 MB for the reference run; commit it). A run still in its dry
+# stages is carried as its dry stage in progress (deposit.json and its compact copy, ~5 MB; no report:
+# there is no stage yet); stop the run first if its deposit.json names no compact copy (a run started by
+# an older column: the copy is made here from its YADE save). Without a run in OUT, a DOCS/carry is where the run goes on from (before
 # DOCS/dry), after a fluid spin-up; the report takes the earlier stages' analysis from it (fluidise
 # analyse --prior).
 #
@@ -118,6 +118,8 @@ if [ "$partial" = 1 ]; then
       [ "$attempt" = 3 ] && { echo "[reference] $out/checkpoint/$npz is gone (the run keeps replacing it)" >&2; exit 2; }
       sleep 5
     done
+    # its samples (appended to as it runs: fluidise.carry keeps the rows stage.json counts)
+    [ ! -f "$out/samples.csv" ] || cp "$out/samples.csv" "$stage/"
   fi
   "${pyenv[@]}" /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
   mkdir -p "$docs"

@@ -5,16 +5,18 @@ The test column of column_compact_resume (RUN: stage 2 completed) is carried wit
 RUN DOCS` (its partial report in DOCS/partial, the carried copy in DOCS/carry); then, with no run directory,
 `reference_run.sh OUT DOCS` makes OUT from DOCS/carry and resumes it to the end (its own test preset),
 leaving the stage snapshots 1-2 behind. Checked:
-- the carried copy is small: the compact state, the reference snapshot and the analysis, no stage
-  snapshot, no YADE save, no fluid;
+- the carried copy is small: the compact state, the reference snapshot, the analysis and the samples of
+  the completed stages (RUN's first stage.json["samples_rows"] rows), no stage snapshot, no YADE save, no fluid;
 - the finished run: all stages in its table, stages 0-2 equal to RUN's (they are RUN's rows), one fluid
-  spin-up (after stage 2), snapshots 1-2 absent and 3-4 made;
+  spin-up (after stage 2), snapshots 1-2 absent and 3-4 made, samples.csv beginning with RUN's samples of
+  stages 0-2 and going on with those of stages 3-4;
 - its report: the series has every stage, the rows of stages 1-2 equal to RUN's own analysis of its
   snapshots (exactly: the JSON round trip of fluidise analyse --prior is exact), the onset analysis over the
   whole series, the summary copied to DOCS;
 - `fluidise.carry in` refuses a directory that is not empty (exit 2, nothing changed).
-What would fail it: a report that analysed only the snapshots still there (3 rows), or a carry that lost
-the reference snapshot (the analysis would have no sigma'_zz0).
+What would fail it: a report that analysed only the snapshots still there (3 rows), a carry that lost
+the reference snapshot (the analysis would have no sigma'_zz0), or one that lost the samples (the report's
+ring and drift of stages 0-2 would be missing).
 
 usage: /usr/bin/python3 tests/column/check_carry.py SOURCE_DIR RUN OUT
        (FLUIDISE_CLI and PYTHONPATH as for the other column tests)
@@ -61,9 +63,15 @@ files = sorted(os.path.relpath(os.path.join(d, f), os.path.join(docs, "carry"))
 size = sum(os.path.getsize(os.path.join(docs, "carry", f)) for f in files)
 with open(os.path.join(docs, "carry", "checkpoint", "stage.json")) as f:
     carried_stage = json.load(f)
+with open(os.path.join(run, "samples.csv")) as f:
+    samples_run = f.readlines()
+n_samples = carried_stage["samples_rows"]
+with open(os.path.join(docs, "carry", "samples.csv")) as f:
+    samples_carried = f.readlines()
 check(carried_stage["completed"] == 2 and not carried_stage["in_stage"]
       and files == ["checkpoint/stage.json", "checkpoint/" + carried_stage["stage_state"], "prior_series.json",
-                    "snapshots/00_hydrostatic.h5"]
+                    "samples.csv", "snapshots/00_hydrostatic.h5"]
+      and n_samples > 0 and samples_carried == samples_run[:1 + n_samples]
       and os.path.exists(os.path.join(docs, "partial", "summary.json")),
       "carried: %s (%.2f MB), and the partial report" % (files, size / 1e6))
 
@@ -79,6 +87,14 @@ with open(os.path.join(carried, "stages.csv")) as f:
 snaps = sorted(os.listdir(os.path.join(carried, "snapshots")))
 check(len(rows) == len(meta["params"]["stages"]) + 1 and rows[:3] == rows_run[:3],
       "the finished run has %d stages, stages 0-2 those of the carried run" % len(rows))
+with open(os.path.join(carried, "samples.csv")) as f:
+    samples_done = list(csv.DictReader(f))
+stages_done = [r["stage"] for r in samples_done]
+check(len(samples_done) == done["samples_rows"] and samples_done[:n_samples] == list(csv.DictReader(samples_carried))
+      and set(stages_done[:n_samples]) == {"hydrostatic", "stage1", "stage2"}
+      and set(stages_done[n_samples:]) == {"stage3", "stage4"},
+      "samples.csv: the carried run's %d samples of stages 0-2, then %d of stages 3-4"
+      % (n_samples, len(samples_done) - n_samples))
 check([s["after"] for s in done["spin_ups"]] == ["stage2"] and snaps == ["00_hydrostatic.h5", "03_stage3.h5", "04_stage4.h5"],
       "one fluid spin-up (after %s); snapshots %s" % ([s["after"] for s in done["spin_ups"]], snaps))
 
@@ -89,8 +105,10 @@ theirs = [dict(s, file=None) for s in own["snapshots"][1:3]]
 check(len(series["snapshots"]) == len(rows) and moved == theirs and series.get("critical", {}).get("bed"),
       "the report's series: %d snapshots, stages 1-2 exactly the carried run's analysis, the onset over all"
       % len(series["snapshots"]))
-check(os.path.exists(os.path.join(docs, "summary.json")) and os.path.exists(os.path.join(docs, "figures")),
-      "the finished report copied to DOCS")
+with open(os.path.join(docs, "summary.json")) as f:
+    rung = [s["stage"] for s in json.load(f)["stages"] if s.get("ring") and s.get("drift")]
+check(os.path.exists(os.path.join(docs, "figures")) and rung == [r["stage"] for r in rows[1:]],  # seepage stages
+      "the finished report copied to DOCS, with the ring and drift of the stages %s" % rung)
 
 r = subprocess.run(["/usr/bin/python3", "-m", "fluidise.carry", "in", os.path.join(out, "docs-gone"), carried],
                    capture_output=True, text=True)

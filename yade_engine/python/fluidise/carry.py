@@ -8,7 +8,8 @@ needs to go on and to be reported at its end is small:
 - its reference snapshot (the hydrostatic stage: the analysis's slab bounds, sigma'_zz0 and the contacts
   B_R counts against);
 - the analysis of every completed stage (series.json of ``fluidise analyse --critical``), which stands in
-  for the stage snapshots left behind (``fluidise analyse --prior``).
+  for the stage snapshots left behind (``fluidise analyse --prior``);
+- samples.csv up to the last completed stage (the report's ring and drift of every stage read it).
 ``carry_out`` writes these into a directory (written to a temporary name and renamed); ``carry_in`` makes
 a run directory of them, with every path re-rooted at the new run directory, for --resume.
 
@@ -26,6 +27,7 @@ import shutil
 import sys
 
 PRIOR = "prior_series.json"  # in a run directory: the analysis of stages whose snapshots are not there
+SAMPLES = "samples.csv"  # the run's samples (fluidise.column.SAMPLE_KEYS)
 
 
 class CarryError(Exception):
@@ -46,10 +48,11 @@ def _dump(path, obj):
     os.replace(path + ".tmp", path)
 
 
-def _write(dest, stage, npz, ref, series):
+def _write(dest, stage, npz, ref, series, samples):
     """The layout both sides share, in ``dest`` (written to a temporary name, then put in the place of any
     earlier one): checkpoint/stage.json (the last: it names the rest) and its npz, snapshots/ with the
-    reference snapshot, prior_series.json."""
+    reference snapshot, prior_series.json, and the samples of the completed stages (the header and the
+    first stage.json["samples_rows"] rows of the file ``samples``, if there is one)."""
     tmp = dest.rstrip("/") + ".tmp.%d" % os.getpid()
     shutil.rmtree(tmp, ignore_errors=True)
     os.makedirs(os.path.join(tmp, "checkpoint"))
@@ -57,6 +60,15 @@ def _write(dest, stage, npz, ref, series):
     shutil.copy2(npz, os.path.join(tmp, "checkpoint", stage["stage_state"]))
     shutil.copy2(ref, os.path.join(tmp, "snapshots", os.path.basename(ref)))
     _dump(os.path.join(tmp, PRIOR), series)
+    n = stage.get("samples_rows", 0)
+    if n and samples and os.path.exists(samples):
+        with open(samples) as f:
+            lines = f.readlines()
+        if len(lines) < 1 + n or not lines[n].endswith("\n"):
+            raise CarryError("%s: %d whole rows, but stage.json counts %d of the completed stages"
+                             % (samples, max(len(lines) - 1, 0), n))
+        with open(os.path.join(tmp, SAMPLES), "w") as f:
+            f.writelines(lines[:1 + n])
     _dump(os.path.join(tmp, "checkpoint", "stage.json"), stage)
     _replace(tmp, dest)
 
@@ -82,8 +94,9 @@ def _replace(tmp, dest):
 
 def carry_out(run_dir, series_path, carry_dir):
     """The carried copy of ``run_dir`` in ``carry_dir``: checkpoint/stage.json and its npz, the reference
-    snapshot, and ``series_path`` (the analysis of the completed stages, e.g. from the partial report;
-    it must cover every snapshot of stage.json) as prior_series.json. Returns stage.json's metadata."""
+    snapshot, samples.csv up to that state, and ``series_path`` (the analysis of the completed stages, e.g.
+    from the partial report; it must cover every snapshot of stage.json) as prior_series.json. Returns
+    stage.json's metadata."""
     ck = os.path.join(run_dir, "checkpoint")
     stage = _load(os.path.join(ck, "stage.json"))
     npz = os.path.join(ck, stage.get("stage_state", ""))
@@ -97,7 +110,7 @@ def carry_out(run_dir, series_path, carry_dir):
     ref = stage["snapshots"][0]
     if not os.path.exists(ref):
         raise CarryError("%s: the reference snapshot %s is missing" % (ck, ref))
-    _write(carry_dir, stage, npz, ref, series)
+    _write(carry_dir, stage, npz, ref, series, os.path.join(run_dir, SAMPLES))
     return stage
 
 
@@ -154,7 +167,7 @@ def carry_in(carry_dir, run_dir):
             raise CarryError("%s: %s is missing" % (carry_dir, f))
     if os.path.exists(run_dir):
         os.rmdir(run_dir)  # empty: replaced by the new one
-    _write(run_dir, stage, npz, ref, series)
+    _write(run_dir, stage, npz, ref, series, os.path.join(carry_dir, SAMPLES))
     return stage["completed"]
 
 

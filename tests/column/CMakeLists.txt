@@ -24,6 +24,9 @@ add_test(NAME column_resume_dry
                  ${script} ${dir}/unbroken ${dir}/resume-dry)
 add_test(NAME column_compact_dry
          COMMAND sh -c "'${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compact '${YADE_EXECUTABLE}' '${script}' '${dir}/unbroken' '${dir}/compact' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compare '${dir}/unbroken' '${dir}/compact/run'")
+# Killed in its hydrostatic stage (a checkpoint at every sample) and resumed to that stage's end.
+add_test(NAME column_resume_hydrostatic
+         COMMAND sh -c "'${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' hydrostatic '${YADE_EXECUTABLE}' '${script}' '${dir}/unbroken' '${dir}/resume-hydrostatic' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/column_resume.py' compare '${dir}/unbroken' '${dir}/resume-hydrostatic/run'")
 add_test(NAME column_from_packing
          COMMAND sh -c "rm -rf '${dir}/from-packing' && '${YADE_EXECUTABLE}' -n -x '${script}' --preset test --packing '${dir}/unbroken/snapshots/00_hydrostatic.h5' --stop-after 0 --out '${dir}/from-packing' && '${FLUIDISE_PYTHON_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_from_packing.py' '${dir}/unbroken' '${dir}/from-packing'")
 # The same column between frictionless walls: the one-dimensional Terzaghi reference for the stresses
@@ -75,7 +78,7 @@ set_tests_properties(column_periodic PROPERTIES FIXTURES_SETUP column_periodic_r
 set_tests_properties(column_compact_dry_periodic column_carry_dry_periodic PROPERTIES FIXTURES_REQUIRED column_periodic_run)
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
 set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden
-                     column_compact_resume column_resume_dry PROPERTIES
+                     column_compact_resume column_resume_dry column_resume_hydrostatic PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
 set_tests_properties(column_frictionless PROPERTIES FIXTURES_SETUP column_frictionless_run)
@@ -86,6 +89,7 @@ set_tests_properties(column_resume_run PROPERTIES FIXTURES_SETUP column_resumed)
 set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_resume_dry column_from_packing column_compact_dry
+                     column_resume_hydrostatic
                      column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
                      column_compare column_compact_resume column_carry column_periodic column_compact_dry_periodic
                      column_carry_dry_periodic PROPERTIES

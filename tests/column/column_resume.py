@@ -10,11 +10,16 @@ Mode ``compact``: the unbroken run's compact dry state alone (checkpoint/dry.jso
 save: fluidise.yade.save_state) as --dry-from, up to the hydrostatic stage; ``compare`` then checks that
 stage's snapshot against the unbroken run's with the same tolerances.
 
+Mode ``hydrostatic``: from the unbroken run's compact dry state (as ``compact``) with a checkpoint at every
+sample, SIGKILLed in its hydrostatic stage (checkpointed in progress after >= 100 LBM steps), resumed to
+that stage's end; ``compare`` then checks its snapshot against the unbroken run's.
+
 Mode ``deposition``: a dry stage in progress killed (in the friction stage, and in a second run in the
 deposition) and resumed, against the unbroken run (see deposition()).
 
 usage: /usr/bin/python3 tests/column/column_resume.py run YADE SCRIPT DIR
        /usr/bin/python3 tests/column/column_resume.py compact YADE SCRIPT UNBROKEN_DIR DIR [--set KEY=VALUE ...]
+       /usr/bin/python3 tests/column/column_resume.py hydrostatic YADE SCRIPT UNBROKEN_DIR DIR
        /usr/bin/python3 tests/column/column_resume.py compare UNBROKEN_DIR DIR
        /usr/bin/python3 tests/column/column_resume.py deposition YADE SCRIPT UNBROKEN_DIR DIR [--compact]
                                                       [--set KEY=VALUE ...]
@@ -184,18 +189,45 @@ def run(yade, script, d):
         f.write(str(k + 1))
 
 
-def compact(yade, script, unbroken, d, *sets):
+def compact_dry_copy(unbroken, d):
+    """A new ``d`` holding d/dry: the unbroken run's compact dry state alone (dry.json and dry.npz)."""
     import shutil
     shutil.rmtree(d, ignore_errors=True)
     ck = os.path.join(d, "dry", "checkpoint")
     os.makedirs(ck)
     for f in ("dry.json", "dry.npz"):
         shutil.copy(os.path.join(unbroken, "checkpoint", f), ck)
+    return os.path.join(d, "dry")
+
+
+def compact(yade, script, unbroken, d, *sets):
+    compact_dry_copy(unbroken, d)
     run_dir = os.path.join(d, "run")
     r = subprocess.run([yade, "-n", "-x", script, "--preset", "test"] + list(sets)
                        + ["--dry-from", os.path.join(d, "dry"), "--stop-after", "0", "--out", run_dir])
     if r.returncode != 0:
         raise SystemExit("--dry-from the compact dry state failed with exit %d" % r.returncode)
+    with open(os.path.join(run_dir, "resumed_stage"), "w") as f:
+        f.write("0")
+
+
+def hydrostatic(yade, script, unbroken, d):
+    dry = compact_dry_copy(unbroken, d)
+    run_dir = os.path.join(d, "run")
+    base = [yade, "-n", "-x", script]
+    with open(d + ".log", "w") as log:
+        run_until(base + ["--preset", "test", "--dry-from", dry, "--checkpoint-every", "0",
+                          "--stop-after", "0", "--out", run_dir], log,
+                  lambda: in_stage(run_dir)[0] == 0 and in_stage(run_dir)[1] >= 100 or completed(run_dir) >= 0,
+                  "its hydrostatic stage was checkpointed in progress after 100 LBM steps")
+        stage, done = in_stage(run_dir)
+        if stage != 0 or completed(run_dir) != -1:
+            raise SystemExit("the kill came too late: the checkpoint is after stage %d (in progress: %s)"
+                             % (completed(run_dir), stage))
+        print("killed in the hydrostatic stage after %d LBM steps; resuming it to its end" % done)
+        r = subprocess.run(base + ["--resume", run_dir, "--stop-after", "0"], stdout=log, stderr=log)
+    if r.returncode != 0:
+        raise SystemExit("--resume in the hydrostatic stage failed with exit %d; see %s.log" % (r.returncode, d))
     with open(os.path.join(run_dir, "resumed_stage"), "w") as f:
         f.write("0")
 
@@ -273,6 +305,8 @@ if __name__ == "__main__":
         run(*sys.argv[2:5])
     elif sys.argv[1] == "compact":
         compact(*sys.argv[2:])
+    elif sys.argv[1] == "hydrostatic":
+        hydrostatic(*sys.argv[2:6])
     elif sys.argv[1] == "deposition":
         deposition(*sys.argv[2:])
     else:

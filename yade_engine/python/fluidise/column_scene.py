@@ -501,8 +501,9 @@ class ColumnScene:
         else:
             self.O.bodies.append(utils.wall((0, 0, g.z_sieve), axis=2, sense=-1, material=walls))
 
-    def saturate(self, st, prog):
-        """Top sieve above the settled bed, the lattice, the hydrostatic stage, the bed and its layers."""
+    def saturate(self, st, prog, every=None):
+        """Top sieve above the settled bed, the lattice, the hydrostatic stage (checkpointed in progress every
+        ``every`` s of wall time, as any stage), the bed and its layers."""
         p, geo = st.params, st.geometry
         pos, r = self.grain_arrays(st.ids)
         geo.set_bed_height(fbed.bed_top(pos, r), p["headroom"])  # the settled bed, not the estimate
@@ -513,7 +514,23 @@ class ColumnScene:
         print("[column] lattice %s = %d cells, dx %.4g mm, dt_LBM %.4g s"
               % ("x".join(map(str, eng.coupler.grid_size)), geo.cells, geo.dx * 1e3, eng.dt_lbm), file=sys.stderr,
               flush=True)
-        st.rows = [self.coupled_stage(st, eng, "hydrostatic", 0.0, prog)]
+        return self.hydrostatic(st, eng, prog, every)
+
+    def hydrostatic(self, st, eng, prog, every=None, resumed=None):
+        """The hydrostatic stage (``resumed``: its progress where it was checkpointed), then the bed and its
+        layers from its end state. In progress it has only the full checkpoint (meta.json with completed -1:
+        no bed yet, so no compact state to carry)."""
+        p, geo = st.params, st.geometry
+
+        def save_in_stage(progress):
+            st.in_stage = dict(progress, stage=0)
+            st.dt_dem = self.O.dt
+            self.checkpoint(st, eng)
+            print("[column] hydrostatic stage in progress checkpointed (%d LBM steps done)" % progress["done"],
+                  file=sys.stderr, flush=True)
+        st.rows = [self.coupled_stage(st, eng, "hydrostatic", 0.0, prog, resumed=resumed,
+                                      save=save_in_stage if self.mpi is None else None, every=every)]
+        st.in_stage = None
         pos, r = self.grain_arrays(st.ids)
         h = fbed.bed_top(pos, r)
         n = fbed.porosity(r, geo.L ** 2, h)
@@ -537,9 +554,12 @@ class ColumnScene:
         self.engines(st.params, st.params["damping_wet"])
         eng = self.make_engine(st, st.dt_dem)
         eng.coupler.set_state(np.load(st.checkpoint_path("fluid")))
-        print("[column] resumed %s after stage %d (%s)%s at t = %.4g s"
-              % (st.out, st.completed, st.rows[-1].stage, "" if not st.in_stage else
-                 ", in stage %d after %d LBM steps" % (st.in_stage["stage"], st.in_stage["done"]), self.O.time), file=sys.stderr)
+        if st.completed < 0:  # checkpointed in its hydrostatic stage
+            where = "in its hydrostatic stage after %d LBM steps" % st.in_stage["done"]
+        else:
+            where = "after stage %d (%s)%s" % (st.completed, st.rows[-1].stage, "" if not st.in_stage else
+                                               ", in stage %d after %d LBM steps" % (st.in_stage["stage"], st.in_stage["done"]))
+        print("[column] resumed %s %s at t = %.4g s" % (st.out, where, self.O.time), file=sys.stderr)
         return eng
 
     def checkpoint(self, st, eng):
@@ -648,6 +668,11 @@ class ColumnScene:
                 st = ColumnState.resume(a["resume"])
                 eng = self.restore(st)
             st.trim_samples()
+            if st.completed < 0:  # killed in its hydrostatic stage: that stage on from its checkpoint
+                eng = self.hydrostatic(st, eng, prog, a["checkpoint_every"], resumed=st.in_stage)
+                self.checkpoint(st, eng)
+                if self.mpi is None:
+                    self.save_stage_state(st)
         else:
             p = run_params_of(a["out"]) if resume_dry else deposit["run_params"] if deposit else build_params(a)
             st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
@@ -672,7 +697,7 @@ class ColumnScene:
                     self.refriction(st, dry, prog)
             else:
                 self.dry_state(st, prog, every=a["checkpoint_every"], resumed=deposit)
-            eng = self.saturate(st, prog)
+            eng = self.saturate(st, prog, a["checkpoint_every"])
             self.checkpoint(st, eng)
             if self.mpi is None:
                 self.save_stage_state(st)

@@ -29,9 +29,9 @@
 # stages, the samples up to that state; ~14 MB for the reference run; commit it). A run still in its dry
 # stages is carried as its dry stage in progress (deposit.json and its compact copy, ~5 MB; no report:
 # there is no stage yet); stop the run first if its deposit.json names no compact copy (a run started by
-# an older column: the copy is made here from its YADE save). Without a run in OUT, a DOCS/carry is where the run goes on from (before
-# DOCS/dry), after a fluid spin-up; the report takes the earlier stages' analysis from it (fluidise
-# analyse --prior).
+# an older column: the copy is made here from its YADE save). Without a run in OUT, a DOCS/carry is where
+# the run goes on from (before DOCS/dry), after a fluid spin-up; the report takes the earlier stages'
+# analysis from it (fluidise analyse --prior).
 #
 # usage: nohup bash scripts/reference_run.sh [--keep-dry | --partial | --carry] [--set KEY=VALUE ...]
 #          [--stages LIST] [--checkpoint-every SECONDS] [OUT] [DOCS] > reference.log 2>&1 &

@@ -325,11 +325,11 @@ class ColumnState:
         try:
             with open(path) as f:
                 j = json.load(f)
-            bed = dict(j["bed"]) if j["bed"] is not None else None  # None: saved in its hydrostatic stage
+            bed = j["bed"]  # None: saved in its hydrostatic stage
             if bed is not None:
-                bed["plan"] = LayerPlan(**bed["plan"])
+                bed = Bed(**dict(bed, plan=LayerPlan(**bed["plan"])))
             return cls(params=j["params"], out=out, geometry=Geometry(**j["geometry"]), ids=j["ids"],
-                       dt_dem=j["dt_dem"], dry=j["dry"], bed=Bed(**bed) if bed is not None else None, rows=[StageRow(**r) for r in j["rows"]],
+                       dt_dem=j["dt_dem"], dry=j["dry"], bed=bed, rows=[StageRow(**r) for r in j["rows"]],
                        snapshots=j["snapshots"], completed=j["completed"], wall_dry=j.get("wall_dry", 0.0),
                        cpu_dry=j.get("cpu_dry", 0.0),
                        checkpoint_files=j.get("checkpoint_files", dict(scene="scene.bin.gz", fluid="fluid.npy")),

@@ -521,15 +521,8 @@ class ColumnScene:
         layers from its end state. In progress it has only the full checkpoint (meta.json with completed -1:
         no bed yet, so no compact state to carry)."""
         p, geo = st.params, st.geometry
-
-        def save_in_stage(progress):
-            st.in_stage = dict(progress, stage=0)
-            st.dt_dem = self.O.dt
-            self.checkpoint(st, eng)
-            print("[column] hydrostatic stage in progress checkpointed (%d LBM steps done)" % progress["done"],
-                  file=sys.stderr, flush=True)
         st.rows = [self.coupled_stage(st, eng, "hydrostatic", 0.0, prog, resumed=resumed,
-                                      save=save_in_stage if self.mpi is None else None, every=every)]
+                                      save=self.in_stage_saver(st, eng, 0), every=every)]
         st.in_stage = None
         pos, r = self.grain_arrays(st.ids)
         h = fbed.bed_top(pos, r)
@@ -561,6 +554,31 @@ class ColumnScene:
                                                ", in stage %d after %d LBM steps" % (st.in_stage["stage"], st.in_stage["done"]))
         print("[column] resumed %s %s at t = %.4g s" % (st.out, where, self.O.time), file=sys.stderr)
         return eng
+
+    def in_stage_saver(self, st, eng, k):
+        """The ``save(progress)`` of coupled_stage for stage k (0: the hydrostatic stage), which checkpoints
+        it in progress; None with --mpi (a checkpoint merges the scene on rank 0, which only a stage's end
+        does). Past the ramp of a stage k >= 1 it also writes the compact state: there the grains' response to
+        a changing load is not held up by the spin-up (measured: column_compact_resume). The hydrostatic stage
+        has no bed yet, so no compact state."""
+        if self.mpi is not None:
+            return None
+
+        def save(progress):
+            st.in_stage = dict(progress, stage=k)
+            st.dt_dem = self.O.dt
+            self.checkpoint(st, eng)
+            if k > 0 and progress["applied"] >= 1:
+                self.save_stage_state(st)
+            print("[column] %s in progress checkpointed (%d LBM steps done)"
+                  % ("stage %d" % k if k > 0 else "hydrostatic stage", progress["done"]), file=sys.stderr, flush=True)
+        return save
+
+    def completed_checkpoint(self, st, eng):
+        """The checkpoint of a stage just completed: the full one and, without --mpi, its compact state."""
+        self.checkpoint(st, eng)
+        if self.mpi is None:
+            self.save_stage_state(st)
 
     def checkpoint(self, st, eng):
         st.write_stage_log()
@@ -670,9 +688,7 @@ class ColumnScene:
             st.trim_samples()
             if st.completed < 0:  # killed in its hydrostatic stage: that stage on from its checkpoint
                 eng = self.hydrostatic(st, eng, prog, a["checkpoint_every"], resumed=st.in_stage)
-                self.checkpoint(st, eng)
-                if self.mpi is None:
-                    self.save_stage_state(st)
+                self.completed_checkpoint(st, eng)
         else:
             p = run_params_of(a["out"]) if resume_dry else deposit["run_params"] if deposit else build_params(a)
             st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
@@ -698,22 +714,12 @@ class ColumnScene:
             else:
                 self.dry_state(st, prog, every=a["checkpoint_every"], resumed=deposit)
             eng = self.saturate(st, prog, a["checkpoint_every"])
-            self.checkpoint(st, eng)
-            if self.mpi is None:
-                self.save_stage_state(st)
+            self.completed_checkpoint(st, eng)
         stop_after = a.get("stop_after")
         for k in range(st.completed + 1, len(st.params["stages"]) + 1):
             if stop_after is not None and st.completed >= stop_after:
                 break
 
-            def save_in_stage(progress, k=k):  # the stage in progress, every --checkpoint-every s of wall time
-                st.in_stage = dict(progress, stage=k)
-                st.dt_dem = self.O.dt
-                self.checkpoint(st, eng)
-                if progress["applied"] >= 1:  # past the ramp, where the grains' response to a changing load is
-                    self.save_stage_state(st)       # not held up by the spin-up (measured: column_compact_resume)
-                print("[column] stage %d in progress checkpointed (%d LBM steps done)" % (k, progress["done"]),
-                      file=sys.stderr, flush=True)
             resumed = st.in_stage if st.in_stage and st.in_stage["stage"] == k else None
             if resumed is None and self.mpi is None:  # bodies and contacts in id order in memory: faster DEM steps (README;
                 # not where a stage in progress resumes: the fresh contact geometry of a moving bed would differ by more
@@ -724,13 +730,10 @@ class ColumnScene:
                       file=sys.stderr, flush=True)
             st.rows.append(self.coupled_stage(st, eng, "stage%d" % k, st.i_o(k), prog, head_height=st.rows[0].bed_top,
                                               G_prev=st.rows[-1].gradient, resumed=resumed,
-                                              # --mpi: a checkpoint merges the scene on rank 0, which only a stage's end does
-                                              save=save_in_stage if self.mpi is None else None, every=a["checkpoint_every"]))
+                                              save=self.in_stage_saver(st, eng, k), every=a["checkpoint_every"]))
             st.snapshots.append(self.snapshot(st, eng, k, "stage%d" % k))
             st.completed, st.in_stage = k, None
-            self.checkpoint(st, eng)
-            if self.mpi is None:
-                self.save_stage_state(st)
+            self.completed_checkpoint(st, eng)
         if st.completed < len(st.params["stages"]):
             print("[column] stopping after stage %d (--stop-after)" % st.completed, file=sys.stderr)
             return 0

@@ -11,7 +11,9 @@
 #
 # With --partial it only reports the stages OUT has completed so far, while the run goes on (it reads the
 # run, never writes to it): the report (fluidise.column_report --partial, marked partial, no onset values
-# before a stage has lifted the bed off) goes to DOCS/partial, for the repository.
+# before a stage has lifted the bed off) goes to DOCS/partial, for the repository. A run the coupler's
+# guards stop (exit status 1, OUT/stopped.json: the Mach limit, NaN, a grain leaving the lattice) gets
+# that report too, which says where and why it stopped; the script then exits with status 1.
 #
 # With --set KEY=VALUE (repeatable) a fresh run gets these parameters on top of the preset (a resumed run
 # keeps its own). A variant of the reference bed goes to its own OUT and DOCS, e.g. the same bed between
@@ -93,6 +95,24 @@ if [ "$keep_dry" = 1 ]; then
   exit $?
 fi
 pyenv=(env "PYTHONPATH=$root/build/python${PYTHONPATH:+:$PYTHONPATH}" "FLUIDISE_CLI=${FLUIDISE_CLI:-$root/build/bin/fluidise}")
+partial_report() {  # the report of OUT's completed stages (in $1, a temporary directory) -> DOCS/partial
+  "${pyenv[@]}" /usr/bin/python3 -m fluidise.column_report "$out" --partial "$1"
+  mkdir -p "$docs"
+  keep_report "$1" "$docs/partial"
+  echo "[reference] partial report of $out in $docs/partial" >&2
+}
+run_column() {  # the column script; a run its guards stopped (exit 1, OUT/stopped.json) also gets DOCS/partial
+  local status=0
+  yade -j2 -n -x "$script" "$@" || status=$?
+  if [ "$status" = 1 ] && [ -f "$out/stopped.json" ]; then
+    local report
+    report="$(mktemp -d)"
+    partial_report "$report"
+    rm -rf "$report"
+    echo "[reference] the run stopped ($out/stopped.json): the report of its completed stages is in $docs/partial" >&2
+  fi
+  return "$status"
+}
 in_dry_stages() {  # OUT holds a dry stage in progress and nothing further
   [ -f "$out/checkpoint/deposit.json" ] && [ ! -f "$out/checkpoint/dry.json" ] && [ ! -f "$out/checkpoint/stage.json" ] \
     && [ ! -f "$out/checkpoint/meta.json" ]
@@ -121,10 +141,7 @@ if [ "$partial" = 1 ]; then
     # its samples (appended to as it runs: fluidise.carry keeps the rows stage.json counts)
     [ ! -f "$out/samples.csv" ] || cp "$out/samples.csv" "$stage/"
   fi
-  "${pyenv[@]}" /usr/bin/python3 -m fluidise.column_report "$out" --partial "$report"
-  mkdir -p "$docs"
-  keep_report "$report" "$docs/partial"
-  echo "[reference] partial report of $out in $docs/partial" >&2
+  partial_report "$report"
   if [ "$carry" = 1 ]; then
     "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry out "$stage" "$report/series.json" "$docs/carry"
   fi
@@ -141,19 +158,19 @@ fi
 if [ ! -f "$out/summary.json" ]; then
   if [ -f "$out/checkpoint/meta.json" ] || [ -f "$out/checkpoint/stage.json" ] || [ -f "$out/checkpoint/dry.json" ] \
      || [ -f "$out/checkpoint/deposit.json" ]; then
-    yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
+    run_column --resume "$out" "${every[@]}"
   elif [ -f "$docs/carry/checkpoint/stage.json" ] || [ -f "$docs/carry/checkpoint/deposit.json" ]; then  # a run carried here (--carry) without OUT
     rm -rf "$out"
     "${pyenv[@]}" /usr/bin/python3 -m fluidise.carry in "$docs/carry" "$out"
-    yade -j2 -n -x "$script" --resume "$out" "${every[@]}"
+    run_column --resume "$out" "${every[@]}"
   elif [ -f "$docs/dry/checkpoint/dry.npz" ] || { [ "$periodic" = 0 ] && [ -f "$root/docs/reference/dry/checkpoint/dry.npz" ]; }; then
     dry="$docs/dry"  # its own, or (between walls) a variant's: the reference bed's dry state
     [ -f "$dry/checkpoint/dry.npz" ] || dry="$root/docs/reference/dry"
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --dry-from "$dry" --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
+    run_column --preset reference --yes --dry-from "$dry" --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
   else
     rm -rf "$out"
-    yade -j2 -n -x "$script" --preset reference --yes --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
+    run_column --preset reference --yes --out "$out" "${sets[@]}" "${stages[@]}" "${every[@]}"
   fi
 fi
 [ -f "$out/checkpoint/dry.json" ] && keep_dry_state || true

@@ -56,6 +56,11 @@ add_test(NAME column_compare
 # The report of a run still going (fluidise.column_report --partial) on the unbroken run's stages.
 add_test(NAME column_partial_report
          COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_partial_report.py ${dir}/unbroken ${dir}/partial)
+# A run the coupler's guards stop (the test column at 3 x Terzaghi: the Mach limit), its stop record and
+# the report of its completed stages.
+add_test(NAME column_guard_stop
+         COMMAND ${FLUIDISE_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_guard_stop.py ${YADE_EXECUTABLE} ${script}
+                 ${dir}/unbroken ${dir}/guard-stop)
 # The hydrostatic state's effective stress against the overburden: deposited in air (the unbroken run: the
 # dry stress stays locked in by the wall friction) and in water (deposition_buoyancy: the buoyant overburden).
 add_test(NAME column_overburden
@@ -77,7 +82,7 @@ add_test(NAME column_carry_dry_periodic
 set_tests_properties(column_periodic PROPERTIES FIXTURES_SETUP column_periodic_run)
 set_tests_properties(column_compact_dry_periodic column_carry_dry_periodic PROPERTIES FIXTURES_REQUIRED column_periodic_run)
 set_tests_properties(column_run PROPERTIES FIXTURES_SETUP column_unbroken)
-set_tests_properties(column_from_packing column_compact_dry column_partial_report column_overburden
+set_tests_properties(column_from_packing column_compact_dry column_partial_report column_guard_stop column_overburden
                      column_compact_resume column_resume_dry column_resume_hydrostatic PROPERTIES
                      FIXTURES_REQUIRED column_unbroken)
 set_tests_properties(column_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_frictionless_run")
@@ -90,7 +95,8 @@ set_tests_properties(column_physics PROPERTIES FIXTURES_REQUIRED column_unbroken
 set_tests_properties(column_resume_compare PROPERTIES FIXTURES_REQUIRED "column_unbroken;column_resumed")
 set_tests_properties(column_run column_resume_run column_physics column_resume_compare column_resume_dry column_from_packing column_compact_dry
                      column_resume_hydrostatic
-                     column_frictionless column_refriction column_partial_report column_overburden column_buoyant_deposition
+                     column_frictionless column_refriction column_partial_report column_guard_stop column_overburden
+                     column_buoyant_deposition
                      column_compare column_compact_resume column_carry column_periodic column_compact_dry_periodic
                      column_carry_dry_periodic PROPERTIES
                      LABELS "column;yade" TIMEOUT 1800 ENVIRONMENT "${env}")

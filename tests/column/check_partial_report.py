@@ -53,7 +53,7 @@ def partial_run(name, completed):
 
 # 1. before lift-off
 d, sm = partial_run("early", 2)
-if sm.get("partial") != {"completed": 2, "stages": 4}:
+if sm.get("partial") != {"completed": 2, "stages": 4, "stopped": None}:
     bad.append("early: partial = %r, expected 2 of 4 stages" % sm.get("partial"))
 for key in ("trend_last_stage", "i_cr_measured", "i_cr_ratio"):
     if sm[key] is not None:

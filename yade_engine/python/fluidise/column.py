@@ -422,6 +422,22 @@ class ColumnState:
             w.writerows(rows)
         os.replace(path + ".tmp", path)
 
+    def record_stop(self, stage, i_o, t_stage, time, dem_step, reason):
+        """OUT/stopped.json: the stage the coupler's guards stopped (Mach > limit, NaN, a grain leaving the
+        lattice), its gradient i_o, how far into it (t_stage [s]) and at which time [s] and DEM step, the reason,
+        and the stages completed before it (their checkpoint and snapshots stay). The report of those
+        stages says so (column_report --partial); a resumed run removes the record (clear_stop)."""
+        i_t = self.bed.i_cr_terzaghi if self.bed else None
+        write_json(os.path.join(self.out, STOP_RECORD),
+                   dict(stage=stage, i_o=i_o, i_o_over_terzaghi=i_o / i_t if i_t else None, t_stage=t_stage,
+                        time=time, dem_step=dem_step, completed=self.completed, planned=len(self.params["stages"]),
+                        reason=reason))
+
+    def clear_stop(self):
+        path = os.path.join(self.out, STOP_RECORD)
+        if os.path.exists(path):
+            os.remove(path)
+
     def write_stage_log(self):
         import csv
         path = os.path.join(self.out, "stages.csv")
@@ -430,6 +446,29 @@ class ColumnState:
             w.writeheader()
             w.writerows(asdict(r) for r in self.rows)
         os.replace(path + ".tmp", path)
+
+
+# Where and why the coupler's guards stopped a run (OUT/stopped.json, ColumnState.record_stop).
+STOP_RECORD = "stopped.json"
+
+
+def guard_message(err):
+    """The guard's own message from the error a coupled step raised: YADE wraps an engine's error in
+    "PyRunner error ... ERROR: <message> STACK TRACE: ..."; unwrapped, its first line."""
+    text = str(err)
+    if "ERROR:" in text:
+        text = text.split("ERROR:", 1)[1].split("STACK TRACE:", 1)[0]
+    lines = [x.strip() for x in text.strip().splitlines() if x.strip()]
+    return lines[0] if lines else type(err).__name__
+
+
+def read_stop(out):
+    """The stop record of the run in ``out`` (a dict, see ColumnState.record_stop), or None."""
+    path = os.path.join(out, STOP_RECORD)
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
 
 
 def write_json(path, obj):

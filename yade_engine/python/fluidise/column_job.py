@@ -578,10 +578,12 @@ def main(argv, O):
             print("[column] error: %s" % e, file=sys.stderr)
             fm.finish(2)
         mpi = fm
+    scene = None
     try:
         a = parse_args(argv)
         from .column_scene import ColumnScene  # YADE's modules: only inside a YADE process
-        code = ColumnScene(O, mpi).run(a)
+        scene = ColumnScene(O, mpi)
+        code = scene.run(a)
     except SystemExit as e:  # --help
         code = e.code if isinstance(e.code, int) else 0
     except (ColumnError, PsdError, OSError) as e:
@@ -589,6 +591,11 @@ def main(argv, O):
         code = 2
     except RuntimeError as e:  # the coupler's guards: Mach, NaN, a grain escaping the lattice
         print("[column] stopped at t = %.6g s, DEM step %d: %s" % (O.time, O.iter, e), file=sys.stderr)
+        try:
+            if scene is not None:
+                scene.record_stop(e)  # OUT/stopped.json: the report of the completed stages says where and why
+        except OSError as w:
+            print("[column] error: the stop record could not be written: %s" % w, file=sys.stderr)
         code = 1
     sys.stdout.flush()
     sys.stderr.flush()

@@ -5,7 +5,8 @@ Input: the ``fluidise analyse --critical`` JSON of the series (hydrostatic snaps
 metadata (stage rows with i_o and discharge velocity, Terzaghi's i_cr, porosity). Usable on its own:
 ``/usr/bin/python3 -m fluidise.column_report RUN_DIR [--force-chains]`` redraws the figures (or only the
 force chains) from RUN_DIR/series.json and RUN_DIR/checkpoint/meta.json; ``RUN_DIR --partial [OUT]``
-reports a run still going from its completed stages (into RUN_DIR/partial).
+reports a run still going, or one the coupler's guards stopped (RUN_DIR/stopped.json), from its completed
+stages (into RUN_DIR/partial).
 """
 import json
 import os
@@ -323,13 +324,21 @@ def summary_text(sm):
         "",
     ]
     part = sm.get("partial")
-    if part:
+    stop = part and part.get("stopped")
+    trend = ("" if sm["i_cr_so_far"] is None else
+             "; the trend line through the stages so far reaches sigma'/sigma'0 = 0 at i_o = %.3f "
+             "(an extrapolation, not a result)" % sm["i_cr_so_far"]) if part else ""
+    if stop:
+        lines += ["REPORT OF A STOPPED RUN: %d of %d stages completed. The coupler's guards stopped %s (i_o = %.3f%s) "
+                  "%.4f s into the stage, at t = %.4f s, DEM step %d: %s. The tables below hold the completed "
+                  "stages (docs/column.md, exit status)%s." % (
+                      part["completed"], part["stages"], stop["stage"], stop["i_o"],
+                      "" if stop.get("i_o_over_terzaghi") is None else " = %.3f x Terzaghi" % stop["i_o_over_terzaghi"],
+                      stop["t_stage"], stop["time"], stop["dem_step"], stop["reason"], trend), ""]
+    elif part:
         lines += ["PARTIAL REPORT of a run still going: %d of %d stages completed. The onset values appear once a "
                   "completed stage has a layer below %g of its sigma'_zz0 (the onset, docs/failure.md)%s." % (
-                      part["completed"], part["stages"], _lift_off(),
-                      "" if sm["i_cr_so_far"] is None else
-                      "; the trend line through the stages so far reaches sigma'/sigma'0 = 0 at i_o = %.3f "
-                      "(an extrapolation, not a result)" % sm["i_cr_so_far"]), ""]
+                      part["completed"], part["stages"], _lift_off(), trend), ""]
     lines += protocol_text(dict(sm["protocol"], paper=p) if sm.get("protocol") else None)[1:]
     last = sm.get("trend_last_stage")
     lines += ["", "the trend of fluidise analyse --critical: the line through the bed's sigma'/sigma'0 against i_hyd "
@@ -341,7 +350,9 @@ def summary_text(sm):
         "%-38s %10s" % ("i_o where the bed's R falls below 1", _fmt(sm["i_hyd_R_below_1"])),
         "%-38s %10s" % ("Terzaghi i_cr = (Gs - 1)(1 - n)", _fmt(sm["i_cr_terzaghi"])),
     ]
-    if not sm.get("lifted_off", True):
+    if sm.get("bottom_sigma_ratio_min") is None:
+        lines.append("(no seepage stage completed yet: no line)")
+    elif not sm.get("lifted_off", True):
         lines.append("(no stage lifted the bed off the floor: the bottom layer kept >= %.3f of its sigma'0, so the line "
                      "runs to the last stage)" % sm["bottom_sigma_ratio_min"])
     lines += [
@@ -692,9 +703,10 @@ def write(out, series, meta, paper, cli=None, meta_path=None):
 
 
 def write_partial(run_dir, cli=None, out=None):
-    """The report of a run still going, from its completed stages (checkpoint/meta.json, the snapshots so
-    far, their rows of samples.csv) into out (default run_dir/partial): the same summary, tables and figures
-    as a finished run's, marked partial while stages remain (meta["partial"]: completed and planned stages),
+    """The report of a run still going, or stopped by the coupler's guards (run_dir/stopped.json), from its
+    completed stages (checkpoint/meta.json, the snapshots so far, their rows of samples.csv) into out
+    (default run_dir/partial): the same summary, tables and figures as a finished run's, marked partial while
+    stages remain (meta["partial"]: completed and planned stages, and the stop record or None),
     with no onset values until a stage has a layer below the lift-off threshold (docs/failure.md). The run
     is only read. Returns the summary."""
     path = os.path.join(run_dir, "checkpoint", "meta.json")
@@ -712,8 +724,16 @@ def write_partial(run_dir, cli=None, out=None):
     if not meta.get("snapshots") or missing:
         raise ReportError("%s: %s" % (path, "no snapshot yet" if not missing else "snapshot missing: " + missing[0]))
     out = out or os.path.join(run_dir, "partial")
+    from .column import STOP_RECORD, read_stop
+    try:
+        stop = read_stop(run_dir)
+    except (OSError, ValueError) as e:
+        raise ReportError("%s: unreadable (%s)" % (os.path.join(run_dir, STOP_RECORD), e))
+    if stop is not None and stop.get("completed") != meta["completed"]:
+        raise ReportError("%s records a stop after %s completed stages, but %s has %d: a record of another state of "
+                          "the run" % (os.path.join(run_dir, STOP_RECORD), stop.get("completed"), path, meta["completed"]))
     if meta["completed"] < len(meta["params"]["stages"]):
-        meta["partial"] = dict(completed=meta["completed"], stages=len(meta["params"]["stages"]))
+        meta["partial"] = dict(completed=meta["completed"], stages=len(meta["params"]["stages"]), stopped=stop)
     series = analyse_series(cli, meta["snapshots"], meta["bed"]["plan"], out, prior=prior)
     with open(os.path.join(run_dir, "stages.csv")) as f:
         _replace_text(os.path.join(out, "stages.csv"), f.read())

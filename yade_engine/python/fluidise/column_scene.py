@@ -22,7 +22,7 @@ from yade.wrapper import (Bo1_Facet_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceR
 
 from . import bed as fbed
 from . import yade as fy
-from .column import PAPER_VALUES, Bed, ColumnError, ColumnState, StageRow, estimate, write_json
+from .column import PAPER_VALUES, Bed, ColumnError, ColumnState, StageRow, estimate, guard_message, write_json
 from .column_job import (DRY_KEYS, FRICTION_KEYS, SPIN_UP_TOL, analyse, build_params, cloud_height,
                          compact_state_of, check_package_copy, discharges, drag_mapping, dry_gravity,
                          deposition_in_progress, dry_settled, fluidise_cli, ramped, read_dry_state,
@@ -92,6 +92,15 @@ class ColumnScene:
         self.O = O
         self.mpi = mpi
         self._deposit_saves = 0  # dry-stage checkpoints written (names their files)
+        self.st = None       # the run's state, once it has one
+        self.current = None  # the coupled stage under way: its name, i_o and start time (record_stop)
+
+    def record_stop(self, err):
+        """The coupler's guards stopped the run (``err``): OUT/stopped.json names the stage under way, how
+        far into it, and why (ColumnState.record_stop). Outside a coupled stage it records nothing."""
+        if self.st is not None and self.current is not None:
+            self.st.record_stop(self.current["stage"], self.current["i_o"], self.O.time - self.current["t0"],
+                                self.O.time, self.O.iter, guard_message(err))
 
     def build_scene(self, st, make_grains=None):
         """Grains (a deposition cloud from the sieve curve, --packing, or ``make_grains(material)``, which
@@ -265,6 +274,7 @@ class ColumnScene:
             eng.set_dem_step(self.wet_step(st, eng))
         prog.start_stage("%s (i_o = %.3f, n_sub %d)%s" % (name, i_o, eng.n_sub, " resumed" if resumed else ""))
         t0, w0, c0 = pr["t0"], time.time() - pr["wall"], time.process_time() - pr["cpu"]
+        self.current = dict(stage=name, i_o=i_o, t0=t0)
         ma_max = pr["ma_max"]
         py0 = dict(eng.timings)
         eng.coupler.reset_timings()
@@ -306,6 +316,7 @@ class ColumnScene:
                 save(dict(done=eng.coupler.lbm_step - step0, t0=t0, wall=time.time() - w0, cpu=time.process_time() - c0,
                           ma_max=ma_max, samples=win.samples(), applied=applied[0], timings=spent()))
                 last_save = time.time()
+        self.current = None
         ov = None
         if self.mpi is not None:  # --mpi: overlaps from the workers (a merge loses them), then the whole scene back on the
             ov = eng.overlaps()  # master for the stage's end state, snapshot and checkpoint
@@ -685,6 +696,8 @@ class ColumnScene:
             else:
                 st = ColumnState.resume(a["resume"])
                 eng = self.restore(st)
+            self.st = st
+            st.clear_stop()  # a stop recorded earlier: this is a new attempt
             st.trim_samples()
             if st.completed < 0:  # killed in its hydrostatic stage: that stage on from its checkpoint
                 eng = self.hydrostatic(st, eng, prog, a["checkpoint_every"], resumed=st.in_stage)
@@ -692,6 +705,8 @@ class ColumnScene:
         else:
             p = run_params_of(a["out"]) if resume_dry else deposit["run_params"] if deposit else build_params(a)
             st = ColumnState.fresh(p, a["out"] or os.path.join("results", "column-" + p["preset"]))
+            self.st = st
+            st.clear_stop()
             est = estimate(p, st.geometry)
             print("[column] preset %s: %d grains, d %.3g-%.3g mm, box %.4g mm wide, dx %.4g mm, lattice %s, "
                   "dt_LBM %.3g s, n_sub ~%d (%s step; the P-wave bound needs %d); estimated memory %.2f GB, run time "

@@ -2,7 +2,8 @@
 """A column run's values beside the seed paper's, every number read from the run's own files.
 
 usage: /usr/bin/python3 studies/reference/paper_table.py RUN_DIR OUT.md
-       (RUN_DIR: a column run's report: summary.json, stages.csv and layers.csv, e.g. docs/reference;
+       (RUN_DIR: a column run's report: summary.json, stages.csv and layers.csv, e.g. docs/reference, or the
+        partial report of a run still going or stopped, e.g. docs/reference-periodic/partial;
        PYTHONPATH: the fluidise package, e.g. build/python)
 
 The states compared are the two of docs/failure.md, "Protocol", found from layers.csv and stages.csv by
@@ -133,6 +134,13 @@ def main(argv):
             r["stage"], i_o[k], i_o[k] / i_t, float(r["stage_time"]), 1e3 * float(r["q"]),
             f3(1e3 * num(r.get("q_throughput")) if num(r.get("q_throughput")) is not None else None), v[k],
             f3(bed / at(0, "sigma_zz") if bed is not None else None), f3(ratios[k][-1])))
+    part = sm.get("partial")
+    if part:
+        stop = part.get("stopped")
+        lines += ["", "%d of the run's %d stages completed (summary.json: partial); %s." % (
+            part["completed"], part["stages"], "the run is still going" if not stop else
+            "the coupler's guards stopped %s (i_o %.3f = %.3f i_T) %.4f s into it: %s" % (
+                stop["stage"], stop["i_o"], stop["i_o"] / i_t, stop["t_stage"], stop["reason"]))]
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))

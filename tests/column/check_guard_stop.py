@@ -5,9 +5,9 @@ Terzaghi's gradient.
 Reference: above Terzaghi's gradient a bed under a constant head has no steady state until it reaches the
 top sieve. The net upward force on its grains, (i_o - i_T) rho_f g per unit volume, accelerates the bed and
 the flow through it; here the lattice's Mach number passes its limit 0.3 (lbm::SolverParams::machLimit)
-before the bed reaches the sieve (measured 0.046 s into the stage, 0.032 s after the ramp). If the bed
-came to rest against the sieve first, or the guard did not fire, the run would finish (exit 0) and this
-check fails: the stop has to be real, not staged.
+0.046 s into the stage, 0.032 s after the ramp (measured). If the bed came to rest against the sieve
+first, or the guard did not fire, the run would finish (exit 0) and this check fails: the stop has to be
+real, not staged.
 
 Checked, with the docs' promises (docs/column.md, exit status):
 1. exit status 1 and the "[column] stopped" message;
